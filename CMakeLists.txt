@@ -81,5 +81,11 @@ if(FC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(FC_FUZZ)
-  add_subdirectory(fuzz)
+  # libFuzzer and -fsanitize=fuzzer exist only in LLVM clang (not GCC, not AppleClang).
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FC_FUZZ=ON needs clang (libFuzzer), but the C++ compiler is "
+            "${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}). Configure a separate build directory with "
+            "-DCMAKE_CXX_COMPILER=clang++-14, or let scripts/run-fuzzers.sh do it.")
+  endif()
+  add_subdirectory(fuzz/harnesses)
 endif()

@@ -14,6 +14,9 @@ int bench_command(const Args& args);
 int kernels_command(const Args& args);
 int reproduce_command(const Args& args);
 int corpus_command(const Args& args);
+int fuzz_command(const Args& args);
+int fuzz_report_command(const Args& args);  // `fcstudy fuzz report`
+int sweep_command(const Args& args);
 
 // Exit statuses shared by every subcommand.
 constexpr int kExitOk = 0;

@@ -2,6 +2,8 @@
 //   fcstudy corpus objects
 //   fcstudy corpus sample  --object NAME [--n 200] [--seed 1] [--mu M] [-o FILE]
 //   fcstudy corpus triples --object NAME [--n 200] [--seed 1] [--mu M] [-o FILE.grasps]
+//   fcstudy corpus families
+//   fcstudy corpus gen --family F[,F...] [--n 1000] [--seed 1] [--expected] [-o FILE.grasps]
 // Every number written is exact (format_rational), so a file reads back to
 // the very contacts and grasps the study uses.
 #include <unistd.h>
@@ -17,10 +19,13 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/option_values.hpp"
 #include "cli/progress.hpp"
+#include "corpus/degenerate_corpus.hpp"
 #include "corpus/grasps_io.hpp"
 #include "corpus/rational_text.hpp"
 #include "corpus/test_objects.hpp"
+#include "kernels/registry.hpp"
 
 namespace fc::cli {
 
@@ -30,12 +35,16 @@ const char* const kHelp =
     "usage: fcstudy corpus objects\n"
     "       fcstudy corpus sample  --object NAME [--n 200] [--seed 1] [--mu 1120/6351] [-o FILE]\n"
     "       fcstudy corpus triples --object NAME [--n 200] [--seed 1] [--mu 1120/6351] [-o FILE.grasps]\n"
+    "       fcstudy corpus families\n"
+    "       fcstudy corpus gen --family F[,F...] [--n 1000] [--seed 1] [--expected] [-o FILE.grasps]\n"
     "\n"
     "The nine test objects of the study (paper Fig. 6, rebuilt with exact rational\n"
     "boundaries) and the contacts and grasps `fcstudy reproduce` samples from them.\n"
     "  objects   list the objects: name, diameter, description\n"
     "  sample    the n contacts, one `x y nx ny` line each (exact numbers)\n"
     "  triples   all C(n,3) grasps i < j < k of those contacts as a .grasps file\n"
+    "  families  list the degenerate corpus families the fuzz campaigns draw from\n"
+    "  gen       n grasps of a family (exact by construction) as a .grasps file\n"
     "Without -o (or with -o -) the output goes to stdout. `fcstudy corpus CMD --help`\n"
     "describes one subcommand.\n";
 
@@ -60,18 +69,23 @@ const char* const kTriplesHelp =
     "for n = 200), in lexicographic order, as .grasps lines (13 tokens, exact),\n"
     "streamed: nothing is held in memory but the contacts.\n";
 
-bool parse_count(const std::string& s, long long lo, long long hi, long long& v) {
-  if (s.empty() || s.size() > 19) return false;
-  for (char c : s)
-    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long x = std::strtoull(s.c_str(), &end, 10);
-  if (errno != 0 || *end != '\0' || x > static_cast<unsigned long long>(hi) || static_cast<long long>(x) < lo)
-    return false;
-  v = static_cast<long long>(x);
-  return true;
-}
+const char* const kFamiliesHelp =
+    "usage: fcstudy corpus families\n"
+    "\n"
+    "Lists the corpus families of `fcstudy corpus gen`, `fcstudy fuzz` and\n"
+    "`fcstudy sweep`: name and what the family stresses. Every family is exact\n"
+    "by construction: its degeneracy holds in rationals, not approximately.\n";
+
+const char* const kGenHelp =
+    "usage: fcstudy corpus gen --family F[,F...] [--n 1000] [--seed 1] [--expected] [-o FILE.grasps]\n"
+    "\n"
+    "Writes n grasps of each family listed (`all` = every family; near:K moves\n"
+    "by exactly 2^-K) as .grasps lines, every number exact. Grasp i of a family\n"
+    "depends only on (family, seed, i), the same grasps `fcstudy fuzz` tests.\n"
+    "  --expected  append each grasp's exact verdict (hull-exact), making the\n"
+    "              file a regression corpus\n"
+    "Families (see `fcstudy corpus families`): infinity, collinear, copunctual,\n"
+    "boundary, near, near:K, scaled, generic.\n";
 
 std::string known_objects() {
   std::string known;
@@ -234,6 +248,99 @@ int triples_command(const Args& args) {
   return out.finish(me) ? kExitOk : kExitFailure;
 }
 
+int families_command(const Args& args) {
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--help" || args[i] == "-h") {
+      std::fputs(kFamiliesHelp, stdout);
+      return kExitOk;
+    }
+    std::fprintf(stderr, "fcstudy corpus families: unexpected argument '%s' (see --help)\n", args[i].c_str());
+    return kExitBadInput;
+  }
+  for (const FamilyInfo& f : corpus_families()) std::printf("%-11s %s\n", f.name.c_str(), f.stresses.c_str());
+  std::printf("%-11s %s\n", "near:K", "as near, every move exactly 2^-K relative (K from 1 to 1000)");
+  return kExitOk;
+}
+
+int gen_command(const Args& args) {
+  const char* me = "fcstudy corpus gen";
+  std::vector<FamilySpec> families;
+  long long n = 1000;
+  std::uint64_t seed = 1;
+  bool expected = false;
+  std::string output;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kGenHelp, stdout);
+      return kExitOk;
+    }
+    if (a == "--expected") {
+      expected = true;
+      continue;
+    }
+    if (a != "--family" && a != "--n" && a != "--seed" && a != "-o" && a != "--output") {
+      std::fprintf(stderr, "%s: unknown option '%s' (see --help)\n", me, a.c_str());
+      return kExitBadInput;
+    }
+    if (i + 1 >= args.size()) {
+      std::fprintf(stderr, "%s: %s needs a value (see --help)\n", me, a.c_str());
+      return kExitBadInput;
+    }
+    const std::string& v = args[++i];
+    long long x = 0;
+    if (a == "--family") {
+      std::string why;
+      const auto list = parse_family_list(v, &why);
+      if (!list) {
+        std::fprintf(stderr, "%s: %s\n", me, why.c_str());
+        return kExitBadInput;
+      }
+      families = *list;
+    } else if (a == "--n") {
+      if (!parse_count(v, 1, 100000000, n)) {
+        std::fprintf(stderr, "%s: bad value '%s' for --n: an integer from 1 to 100000000\n", me, v.c_str());
+        return kExitBadInput;
+      }
+    } else if (a == "--seed") {
+      if (!parse_count(v, 0, 0x7fffffffffffffffLL, x)) {
+        std::fprintf(stderr, "%s: bad value '%s' for --seed: a non-negative integer\n", me, v.c_str());
+        return kExitBadInput;
+      }
+      seed = static_cast<std::uint64_t>(x);
+    } else {
+      if (v.empty()) {
+        std::fprintf(stderr, "%s: empty file name for %s\n", me, a.c_str());
+        return kExitBadInput;
+      }
+      output = v;
+    }
+  }
+  if (families.empty()) {
+    std::fprintf(stderr, "%s: --family F is required (see `fcstudy corpus families`)\n", me);
+    return kExitBadInput;
+  }
+  std::unique_ptr<Classifier> reference;
+  if (expected) reference = std::make_unique<Classifier>("hull-exact", PrecisionChoice{PrecisionChoice::Kind::Exact});
+  Output out;
+  if (!out.open(output, me)) return kExitFailure;
+  const std::uint64_t total = static_cast<std::uint64_t>(n) * families.size();
+  Progress progress("corpus gen", total);
+  std::uint64_t done = 0;
+  for (const FamilySpec& f : families) {
+    *out.out << "# fcstudy corpus gen: family " << f.name() << ", seed " << seed << ", grasps 0.." << n - 1
+             << (expected ? ", expected verdict from hull-exact" : "") << '\n';
+    for (long long i = 0; i < n; ++i) {
+      Grasp g = corpus_grasp(f, seed, static_cast<std::uint64_t>(i));
+      if (reference) g.expected = reference->classify(g) == Verdict::ForceClosure;
+      write_grasp_line(*out.out, g);
+      if ((++done & 0xff) == 0) progress.update(done);
+    }
+  }
+  progress.update(total);
+  return out.finish(me) ? kExitOk : kExitFailure;
+}
+
 }  // namespace
 
 int corpus_command(const Args& args) {
@@ -245,7 +352,9 @@ int corpus_command(const Args& args) {
   if (sub == "objects") return objects_command(args);
   if (sub == "sample") return sample_command(args);
   if (sub == "triples") return triples_command(args);
-  std::fprintf(stderr, "fcstudy corpus: unknown subcommand '%s' (objects, sample, triples; see --help)\n",
+  if (sub == "families") return families_command(args);
+  if (sub == "gen") return gen_command(args);
+  std::fprintf(stderr, "fcstudy corpus: unknown subcommand '%s' (objects, sample, triples, families, gen; see --help)\n",
                sub.c_str());
   return kExitBadInput;
 }

@@ -17,7 +17,9 @@ const char* const kUsage =
     "commands:\n"
     "  reproduce  the paper's study: nine objects, every triple, Tables I-IV, figures\n"
     "  classify   one verdict a grasp line: 1 force closure, 0 not, ? undecided\n"
-    "  corpus     the test objects: list them, sample contacts, write all triples\n"
+    "  corpus     the test objects and the degenerate families: list, sample, generate\n"
+    "  fuzz       differential campaigns of a build against the exact reference\n"
+    "  sweep      NS under mpfr at each precision in a range: error rate against exact\n"
     "  kernels    list the force-closure tests, their sources and precisions\n"
     "  bench      time every kernel on seeded generic grasps (ns per test, ratios)\n"
     "\n"
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
     if (command == "bench") return fc::cli::bench_command(args);
     if (command == "reproduce") return fc::cli::reproduce_command(args);
     if (command == "corpus") return fc::cli::corpus_command(args);
+    if (command == "fuzz") return fc::cli::fuzz_command(args);
+    if (command == "sweep") return fc::cli::sweep_command(args);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fcstudy %s: %s\n", command.c_str(), e.what());
     return fc::cli::kExitFailure;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/option_values.hpp"
 #include "corpus/rational_text.hpp"
 #include "corpus/test_objects.hpp"
 #include "reports/study.hpp"
@@ -77,19 +78,6 @@ std::vector<std::string> split_list(const std::string& s) {
   }
   out.push_back(cur);
   return out;
-}
-
-bool parse_int(const std::string& s, long long lo, long long hi, long long& v) {
-  if (s.empty()) return false;
-  for (char c : s)
-    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long x = std::strtoull(s.c_str(), &end, 10);
-  if (errno != 0 || *end != '\0' || x > static_cast<unsigned long long>(hi) || static_cast<long long>(x) < lo)
-    return false;
-  v = static_cast<long long>(x);
-  return true;
 }
 
 // One status line on a terminal, redrawn in place (stage, done/total, rate,
@@ -201,19 +189,19 @@ int reproduce_command(const Args& args) {
           options.mus.push_back(*q);
         }
       } else if (a == "--n") {
-        if (!parse_int(*v, 3, 5000, x)) return bad(*v, "an integer from 3 to 5000");
+        if (!parse_count(*v, 3, 5000, x)) return bad(*v, "an integer from 3 to 5000");
         options.n = static_cast<int>(x);
         n_given = true;
       } else if (a == "--seed") {
-        if (!parse_int(*v, 0, 0x7fffffffffffffffLL, x)) return bad(*v, "a non-negative integer");
+        if (!parse_count(*v, 0, 0x7fffffffffffffffLL, x)) return bad(*v, "a non-negative integer");
         options.seed = static_cast<std::uint64_t>(x);
       } else if (a == "--kernels") {
         kernel_names = split_list(*v);
       } else if (a == "--threads") {
-        if (!parse_int(*v, 1, 1024, x)) return bad(*v, "an integer from 1 to 1024");
+        if (!parse_count(*v, 1, 1024, x)) return bad(*v, "an integer from 1 to 1024");
         options.threads = static_cast<int>(x);
       } else if (a == "--repeat") {
-        if (!parse_int(*v, 1, 100, x)) return bad(*v, "an integer from 1 to 100");
+        if (!parse_count(*v, 1, 100, x)) return bad(*v, "an integer from 1 to 100");
         options.timing_passes = static_cast<int>(x);
       }
     } else {

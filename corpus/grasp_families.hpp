@@ -10,10 +10,17 @@
 //   Repeated     a contact repeated, with the same or another normal
 //                (co-punctual wrenches, identical dual points);
 //   Concurrent   lines of action of one edge per contact through one point
-//                (the force-closure boundary).
+//                (the force-closure boundary);
+//   AtInfinity   lines of action of one to three wrenches through the
+//                coordinate origin, sometimes a contact at the origin itself:
+//                wrenches of exactly zero torque, dual points at infinity.
 //
 // Everything is drawn from std::mt19937_64 through integer arithmetic only,
 // so a seed gives the same grasps on every platform.
+//
+// With binary_inputs, every number is a dyadic rational of a few bits (no
+// 1/3, no mu = 1120/6351): a precision of a few dozen bits then holds every
+// input exactly, and an exact degeneracy survives rounding to it.
 #pragma once
 
 #include <gmpxx.h>
@@ -26,11 +33,12 @@
 
 namespace fc {
 
-enum class GraspFamily { Generic, SharedLine, ZeroTorque, Repeated, Concurrent };
+enum class GraspFamily { Generic, SharedLine, ZeroTorque, Repeated, Concurrent, AtInfinity };
 
 class GraspGenerator {
  public:
-  explicit GraspGenerator(std::uint64_t seed) : rng_(seed) {}
+  explicit GraspGenerator(std::uint64_t seed, bool binary_inputs = false)
+      : rng_(seed), binary_inputs_(binary_inputs) {}
 
   Grasp next(GraspFamily family) {
     switch (family) {
@@ -39,6 +47,7 @@ class GraspGenerator {
       case GraspFamily::ZeroTorque: return zero_torque();
       case GraspFamily::Repeated: return repeated();
       case GraspFamily::Concurrent: return concurrent();
+      case GraspFamily::AtInfinity: return at_infinity();
     }
     return generic();
   }
@@ -61,7 +70,7 @@ class GraspGenerator {
     return q;
   }
   mpq_class small_rational() {  // a few bits: degeneracies stay exact and frequent
-    return ratio(integer(-12, 12), integer(1, 4));
+    return binary_inputs_ ? ratio(integer(-12, 12), 1 << integer(0, 2)) : ratio(integer(-12, 12), integer(1, 4));
   }
   mpq_class coordinate() {  // generic: 2^-16 grid in [-128, 128]
     mpq_class q(mpz_class(static_cast<long>(integer(-(1 << 23), 1 << 23))), mpz_class(1) << 16);
@@ -70,7 +79,8 @@ class GraspGenerator {
   }
   mpq_class mu() {
     static const long table[][2] = {{1120, 6351}, {3, 4}, {1, 1}, {1, 2}, {1, 5}, {1, 20}, {7, 3}};
-    const auto& t = table[integer(0, 6)];
+    static const long binary[][2] = {{3, 4}, {1, 1}, {1, 2}, {1, 4}, {1, 8}, {3, 2}, {5, 2}};
+    const auto& t = (binary_inputs_ ? binary : table)[integer(0, 6)];
     return ratio(t[0], t[1]);
   }
   void normal(mpq_class& nx, mpq_class& ny) {
@@ -185,14 +195,38 @@ class GraspGenerator {
       const int which = static_cast<int>(integer(0, 2));  // left edge, right edge or normal
       const mpq_class& dx = which == 0 ? lx : which == 1 ? rx : c.nx;
       const mpq_class& dy = which == 0 ? ly : which == 1 ? ry : c.ny;
-      const mpq_class t = ratio(integer(1, 12), integer(1, 3));
+      const mpq_class t = ratio(integer(1, 12), binary_inputs_ ? 1 << integer(0, 1) : integer(1, 3));
       c.x = xx - t * dx;  // the line of action of d through c passes through (xx, xy)
       c.y = xy - t * dy;
     }
     return g;
   }
 
+  Grasp at_infinity() {
+    Grasp g;
+    for (Contact& c : g.contacts) c = random_contact(false);
+    const int hits = static_cast<int>(integer(1, 3));
+    for (int h = 0; h < hits; ++h) {
+      Contact& c = g.contacts[integer(0, 2)];
+      if (integer(0, 5) == 0) {  // every wrench of a contact at the origin has zero torque
+        c.x = 0;
+        c.y = 0;
+        continue;
+      }
+      mpq_class lx, ly, rx, ry;
+      edges(c, lx, ly, rx, ry);
+      const bool left = integer(0, 1);  // a cone edge: the normal is no primitive wrench
+      const mpq_class& dx = left ? lx : rx;
+      const mpq_class& dy = left ? ly : ry;
+      const mpq_class t = small_rational();
+      c.x = t * dx;  // p parallel to d: torque p x d = 0
+      c.y = t * dy;
+    }
+    return g;
+  }
+
   std::mt19937_64 rng_;
+  bool binary_inputs_;
 };
 
 }  // namespace fc

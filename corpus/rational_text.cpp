@@ -2,8 +2,11 @@
 
 #include <gmp.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace fc {
 namespace {
@@ -200,13 +203,13 @@ std::optional<mpq_class> parse_rational(std::string_view token, std::string* why
   return parse_positional(token, start, /*hex=*/false, negative, why);
 }
 
-std::string format_rational(const mpq_class& q) {
+namespace {
+
+// q as a normalized hexfloat; q must be dyadic (its denominator a power of two).
+std::string hexfloat_text(const mpq_class& q) {
   const mpz_class& num = q.get_num();
   const mpz_class& den = q.get_den();
-  if (den == 1) return num.get_str(10);
-  // den > 1 and canonical; it is 2^k exactly when it has a single one bit.
-  if (mpz_popcount(den.get_mpz_t()) != 1) return num.get_str(10) + "/" + den.get_str(10);
-
+  if (sgn(num) == 0) return "0";
   // value = |num| / 2^k = 1.f * 2^e, where |num| has b bits (its top bit is
   // the leading 1 and the other b-1 bits are f, written in hex).
   const mpz_class magnitude = abs(num);
@@ -232,6 +235,91 @@ std::string format_rational(const mpq_class& q) {
   out += exponent < 0 ? "p-" : "p+";
   out += std::to_string(exponent < 0 ? -exponent : exponent);
   return out;
+}
+
+// Digits of |m| with a point placed `places` digits from the right, and a
+// zero before it when nothing is left ("0.001" for m = 1, places = 3).
+std::string with_point(const mpz_class& m, long places, int base) {
+  std::string digits = mpz_class(abs(m)).get_str(base);
+  if (places <= 0) return digits;
+  if (static_cast<long>(digits.size()) <= places) digits.insert(0, places + 1 - digits.size(), '0');
+  digits.insert(digits.size() - places, ".");
+  while (digits.back() == '0') digits.pop_back();
+  if (digits.back() == '.') digits.pop_back();
+  return digits;
+}
+
+// q = M * 2^E (M odd) as a hexfloat whose written exponent stays within the
+// reader's cap: 0x3p+400000 rather than the normalized 0x1.8p+400001, and
+// 0x0.8p-400000 rather than 0x1p-400001. q is dyadic.
+std::string capped_hexfloat_text(const mpq_class& q) {
+  if (sgn(q) == 0) return "0";
+  const long t = static_cast<long>(mpz_scan1(q.get_num_mpz_t(), 0));
+  const long k = static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2)) - 1;  // den = 2^k
+  mpz_class mantissa = abs(q.get_num()) >> static_cast<mp_bitcnt_t>(t);  // M
+  const long E = t - k;
+  const long e = std::clamp(E, -kMaxBinaryExponent, kMaxBinaryExponent);
+  long places = 0;  // hex digits after the point
+  if (E > e) {
+    mantissa <<= static_cast<mp_bitcnt_t>(E - e);
+  } else if (E < e) {  // M / 2^(e - E), in whole hex digits
+    const long s = e - E, pad = (4 - s % 4) % 4;
+    mantissa <<= static_cast<mp_bitcnt_t>(pad);
+    places = (s + pad) / 4;
+  }
+  return std::string(sgn(q) < 0 ? "-0x" : "0x") + with_point(mantissa, places, 16) + (e < 0 ? "p-" : "p+") +
+         std::to_string(e < 0 ? -e : e);
+}
+
+// q = m * 10^k (m an integer) as decimal text with its written exponent
+// within the reader's cap, if q's denominator is 2^a 5^b.
+std::optional<std::string> scientific_text(const mpq_class& q) {
+  mpz_class den = q.get_den();
+  const mp_bitcnt_t twos = mpz_scan1(den.get_mpz_t(), 0);
+  mpz_tdiv_q_2exp(den.get_mpz_t(), den.get_mpz_t(), twos);
+  const mpz_class five = 5;
+  const unsigned long fives = mpz_remove(den.get_mpz_t(), den.get_mpz_t(), five.get_mpz_t());
+  if (den != 1) return std::nullopt;
+  const unsigned long shift = std::max<unsigned long>(twos, fives);
+  mpz_class ten_power;
+  mpz_ui_pow_ui(ten_power.get_mpz_t(), 10, shift);
+  mpz_class m = q.get_num() * ten_power / q.get_den();  // exact: den divides 10^shift
+  long k = -static_cast<long>(shift);
+  const mpz_class ten = 10;
+  if (sgn(m) != 0) k += static_cast<long>(mpz_remove(m.get_mpz_t(), m.get_mpz_t(), ten.get_mpz_t()));
+  std::string sign = sgn(m) < 0 ? "-" : "";
+  if (k > kMaxDecimalExponent) {  // trailing zeros on the mantissa instead: 10e100000
+    mpz_ui_pow_ui(ten_power.get_mpz_t(), 10, static_cast<unsigned long>(k - kMaxDecimalExponent));
+    return sign + mpz_class(abs(m) * ten_power).get_str(10) + "e" + std::to_string(kMaxDecimalExponent);
+  }
+  if (k < -kMaxDecimalExponent)  // a point in the mantissa instead: 0.1e-100000
+    return sign + with_point(m, -kMaxDecimalExponent - k, 10) + "e" + std::to_string(-kMaxDecimalExponent);
+  return sign + mpz_class(abs(m)).get_str(10) + "e" + std::to_string(k);
+}
+
+}  // namespace
+
+std::string format_rational(const mpq_class& q) {
+  const mpz_class& num = q.get_num();
+  const mpz_class& den = q.get_den();
+  const bool dyadic = mpz_popcount(den.get_mpz_t()) == 1;
+  std::string text = den == 1 ? num.get_str(10) : dyadic ? hexfloat_text(q) : num.get_str(10) + "/" + den.get_str(10);
+  // The canonical form is readable unless it is too long (2^400000 as an
+  // integer, 10^-100000 as p/q) or a normalized hexfloat exponent passed the
+  // cap (0x0.8p-400000 is 0x1p-400001). Then a number the reader took from a
+  // token within the limits has a form within them among these.
+  const bool exponent_ok = den == 1 || !dyadic ||
+                           std::labs(static_cast<long>(mpz_sizeinbase(num.get_mpz_t(), 2)) -
+                                     static_cast<long>(mpz_sizeinbase(den.get_mpz_t(), 2))) < kMaxBinaryExponent;
+  if (text.size() <= kMaxRationalTokenLength && exponent_ok) return text;
+  std::vector<std::string> forms;
+  if (exponent_ok) forms.push_back(text);
+  if (dyadic) forms.push_back(capped_hexfloat_text(q));
+  if (auto s = scientific_text(q)) forms.push_back(std::move(*s));
+  std::string best;
+  for (std::string& f : forms)
+    if (parse_rational(f) == q && (best.empty() || f.size() < best.size())) best = std::move(f);
+  return best.empty() ? text : best;
 }
 
 }  // namespace fc

@@ -38,7 +38,10 @@ std::optional<mpq_class> parse_rational(std::string_view token, std::string* why
 //   a dyadic (denominator 2^k, k > 0)  as a normalized hexfloat  (0x1.8p-1)
 //   anything else                     as p/q in lowest terms    (1/3)
 // The hexfloat is exact at any size (0x1p-1100 is not a double, and is fine);
-// its exponent always carries a sign, as C's %a prints it.
+// its exponent always carries a sign, as C's %a prints it. A form longer than
+// kMaxRationalTokenLength (2^400000 in decimal, 10^-100000 as p/q) gives way
+// to the shortest of the hexfloat and `m e k` (= m * 10^k) that states the
+// number, so whatever parse_rational read, it reads back.
 std::string format_rational(const mpq_class& q);
 
 }  // namespace fc

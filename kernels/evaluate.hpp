@@ -7,6 +7,8 @@
 
 #include <CGAL/FPU.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 
@@ -98,6 +100,42 @@ inline bool semi_static_range_ok(const ConeGrasp<SemiStaticDouble>& g) {
   return ok;
 }
 
+// The force-closure verdict is unchanged when every position is multiplied
+// by one positive number (a similarity) and each cone edge by its own (the
+// same ray). By powers of two this is exact on normal doubles, and the
+// semi-static bound scales with it, so a grasp whose numbers are far from
+// unit size (the scaled corpus family: 2^+-700) can still be decided by the
+// filter. Scales positions by a common 2^a and each edge by its own 2^b to
+// bring the largest of each group into [1, 2), in place; false, leaving g
+// unchanged, if some number is not finite, subnormal, or a nonzero input
+// that rounded to zero (there scaling would hide a rounding the bound
+// does not cover).
+inline bool rescale_to_unit_size(ConeGrasp<SemiStaticDouble>& g) {
+  for (const auto& c : g.c)
+    for (const SemiStaticDouble* v : {&c.x, &c.y, &c.lx, &c.ly, &c.rx, &c.ry}) {
+      const double m = v->magnitude();
+      if (!(m == 0.0 || std::isnormal(m)) || !std::isfinite(v->value())) return false;
+    }
+  auto exponent_of = [](double a, double b) { return std::max(a, b) == 0.0 ? 0 : std::ilogb(std::max(a, b)); };
+  auto scale = [](SemiStaticDouble& v, int k) {
+    v = SemiStaticDouble(std::ldexp(v.value(), k), std::ldexp(v.magnitude(), k));
+  };
+  double positions = 0;
+  for (const auto& c : g.c) positions = std::max({positions, c.x.magnitude(), c.y.magnitude()});
+  const int a = -exponent_of(positions, 0);
+  for (auto& c : g.c) {
+    scale(c.x, a);
+    scale(c.y, a);
+    const int left = -exponent_of(c.lx.magnitude(), c.ly.magnitude());
+    const int right = -exponent_of(c.rx.magnitude(), c.ry.magnitude());
+    scale(c.lx, left);
+    scale(c.ly, left);
+    scale(c.rx, right);
+    scale(c.ry, right);
+  }
+  return true;
+}
+
 template <>
 struct Evaluate<precision::Filtered> {
   template <class Kernel>
@@ -114,7 +152,18 @@ struct Evaluate<precision::Filtered> {
                               FilterStats* stats = nullptr) {
     if (stats) ++stats->evaluations;
     bool usable = true;
-    if constexpr (is_division_free<Kernel>::value) usable = semi_static_range_ok(fast);
+    if constexpr (is_division_free<Kernel>::value) {
+      usable = semi_static_range_ok(fast);
+      if (!usable) {
+        ConeGrasp<SemiStaticDouble> unit = fast;
+        if (rescale_to_unit_size(unit) && semi_static_range_ok(unit)) {
+          try {
+            return verdict(kernel(unit));
+          } catch (const Uncertain&) {  // decided by the exact stage below
+          }
+        }
+      }
+    }
     if (usable) {
       try {
         return verdict(kernel(fast));

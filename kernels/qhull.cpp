@@ -4,11 +4,14 @@ extern "C" {
 #include <libqhull_r/libqhull_r.h>
 }
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include "kernels/wrench_scaling.hpp"
 
 namespace fc {
 
@@ -38,10 +41,25 @@ QhullResult qhull_force_closure(const Wrench<double>* w, std::size_t n, const ch
     large.resize(3 * n);
     pts = large.data();
   }
+  // Qhull forms 3x3 determinants of the coordinates: beyond about 2^340 they
+  // overflow, and Qhull 8.0 then dereferences a bad facet (a segmentation
+  // fault in qh_normalize2, found by `fcstudy fuzz` on the scaled family;
+  // corpus/regression/qhull-crash.grasps). Wrenches far from unit size are
+  // therefore brought near it by an exact power of two first, which keeps
+  // the hull's shape and the origin's place in it. Within [2^-300, 2^300],
+  // the range of every ordinary grasp, they go to Qhull as given, so the
+  // study's GraspIt-style verdicts are unchanged.
+  double largest = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(w[i].fx) || !std::isfinite(w[i].fy) || !std::isfinite(w[i].tau)) {
       return {false, true};
     }
+    largest = std::max({largest, std::fabs(w[i].fx), std::fabs(w[i].fy), std::fabs(w[i].tau)});
+  }
+  const bool rescale = largest > std::ldexp(1.0, 300) || (largest > 0 && largest < std::ldexp(1.0, -300));
+  std::vector<Wrench<double>> scaled;
+  if (rescale && scale_wrenches(w, n, WrenchScaling::Uniform, scaled) == WrenchCheck::Ok) w = scaled.data();
+  for (std::size_t i = 0; i < n; ++i) {
     pts[3 * i] = w[i].fx;
     pts[3 * i + 1] = w[i].fy;
     pts[3 * i + 2] = w[i].tau;

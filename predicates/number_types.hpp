@@ -14,6 +14,9 @@
 #include <CGAL/mpq_class.h>
 #include <gmpxx.h>
 
+#include <cmath>
+#include <limits>
+
 #include "predicates/bounded_double.hpp"
 #include "predicates/mpfr_number.hpp"
 #include "predicates/semi_static_double.hpp"
@@ -55,14 +58,25 @@ inline Interval from_rational<Interval>(const Rational& q) {
 
 template <>
 inline BoundedDouble from_rational<BoundedDouble>(const Rational& q) {
-  double d = nearest_double(q);
+  const double d = nearest_double(q);
+  // Beyond double's range: no enclosure, so every sign is uncertain (and
+  // Rational(inf) would raise SIGFPE inside GMP).
+  if (!std::isfinite(d)) return BoundedDouble(d, std::numeric_limits<double>::infinity());
   if (Rational(d) == q) return BoundedDouble(d);
   return BoundedDouble(d, BoundedDouble::u * std::fabs(d) + BoundedDouble::eta);
 }
 
+// The semi-static bound assumes each input is off by at most u relative. A
+// nonzero number that rounds to 0 (below 2^-1075) breaks that: it would pass
+// as an exact zero of magnitude 0. Its magnitude is therefore the least
+// subnormal, below SemiStaticDouble::kSafeMin, and so is every value computed
+// from it that it could dominate: the filtered policy's range check sends
+// such a grasp to the exact stage (found by the verdict-agreement fuzzer).
 template <>
 inline SemiStaticDouble from_rational<SemiStaticDouble>(const Rational& q) {
-  return SemiStaticDouble(nearest_double(q));
+  const double d = nearest_double(q);
+  if (d == 0 && sgn(q) != 0) return SemiStaticDouble(0.0, std::numeric_limits<double>::denorm_min());
+  return SemiStaticDouble(d);
 }
 
 namespace detail {

@@ -14,6 +14,7 @@
 #include "corpus/test_objects.hpp"
 #include "reports/figures.hpp"
 #include "reports/paper_tables.hpp"
+#include "reports/text_formats.hpp"
 
 namespace fc {
 
@@ -28,15 +29,6 @@ std::string lower(const std::string& s) {
 }
 
 std::string label(const std::string& kernel) { return kernel_label(kernel); }
-
-std::string thousands(std::uint64_t v) {
-  std::string digits = std::to_string(v), out;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
-    out += digits[i];
-  }
-  return out;
-}
 
 std::string dash(std::uint64_t v) { return v == 0 ? "-" : thousands(v); }
 
@@ -86,41 +78,6 @@ void header(std::ostream& out, const std::vector<std::string>& cells) {
   out << '|';
   for (std::size_t i = 0; i < cells.size(); ++i) out << (i == 0 ? ":---|" : "---:|");
   out << '\n';
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 // The case of our run for the paper's object letter, if any.

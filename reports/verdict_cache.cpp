@@ -1,18 +1,13 @@
 #include "reports/verdict_cache.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <atomic>
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "corpus/durable_file.hpp"
 #include "corpus/rational_text.hpp"
 #include "corpus/test_objects.hpp"
 
@@ -213,34 +208,10 @@ CacheLoad load_verdicts(const std::string& path, const VerdictKey& key, std::vec
 }
 
 void store_verdicts(const std::string& path, const VerdictKey& key, const std::vector<std::uint8_t>& verdicts) {
-  const std::string content = encode_verdicts(key, verdicts);
-  const std::filesystem::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path(), ec);
-  if (ec) throw std::runtime_error("verdict cache: cannot create " + target.parent_path().string() + ": " + ec.message());
-
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("verdict cache: cannot create " + tmp + ": " + std::strerror(errno));
-  std::size_t written = 0;
-  bool ok = true;
-  while (written < content.size()) {
-    const ssize_t w = ::write(fd, content.data() + written, content.size() - written);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      ok = false;
-      break;
-    }
-    written += static_cast<std::size_t>(w);
-  }
-  const int saved = errno;
-  ok = ok && ::fsync(fd) == 0;
-  ok = (::close(fd) == 0) && ok;
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(ok ? errno : saved);
-    ::unlink(tmp.c_str());
-    throw std::runtime_error("verdict cache: cannot write " + path + ": " + why);
+  try {
+    write_file_atomically(path, encode_verdicts(key, verdicts));
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("verdict cache: ") + e.what());
   }
 }
 

@@ -7,3 +7,4 @@ bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
 ctest --test-dir build -j2 --output-on-failure --timeout 900
+bash scripts/run-fuzzers.sh --seconds 20

@@ -6,7 +6,8 @@ include(Catch)
 file(GLOB FC_TEST_SOURCES CONFIGURE_DEPENDS test_*.cpp)
 add_executable(fc_tests catch_main.cpp ${FC_TEST_SOURCES})
 target_link_libraries(fc_tests PRIVATE fc Catch2::Catch2)
-target_compile_definitions(fc_tests PRIVATE FC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(fc_tests PRIVATE FC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                            FC_REGRESSION_DIR="${CMAKE_SOURCE_DIR}/corpus/regression")
 catch_discover_tests(fc_tests
   PROPERTIES ENVIRONMENT "FC_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -16,3 +17,4 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
 # Another project finds the installed library with find_package(fcstudy).
 add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.sh
          ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_test.sh $<TARGET_FILE:fcstudy>)

@@ -5,21 +5,7 @@
 set -u
 bin=$1
 data=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-passes=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passes=$((passes + 1)); else echo "FAIL: $name" >&2; failures=$((failures + 1)); fi
-}
-run() {  # run ARGS...: sets out, err, status
-  "$bin" "$@" >"$tmp/out" 2>"$tmp/err"
-  status=$?
-  out=$(cat "$tmp/out")
-  err=$(cat "$tmp/err")
-}
+source "$(dirname "$0")/cli_check_lib.sh"
 
 expected=$(grep -v '^#' "$data/good.grasps" | awk 'NF {print $NF}')
 for kernel in ns ns-hom; do
@@ -132,8 +118,71 @@ check "corpus triples" test "$(grep -vc '^#' "$tmp/b.grasps")" -eq 10
 run classify --precision exact "$tmp/b.grasps"
 check "triples classify" test "$(echo "$out" | wc -l)" -eq 10
 
+# Degenerate corpora and fuzz campaigns.
+run corpus families
+check "corpus families lists near" grep -q "^near " "$tmp/out"
+run corpus gen --family boundary,scaled --n 7 --seed 2 --expected -o "$tmp/gen.grasps"
+check "corpus gen status" test "$status" -eq 0
+check "corpus gen count" test "$(grep -vc '^#' "$tmp/gen.grasps")" -eq 14
+run classify --kernel hull-exact --precision exact "$tmp/gen.grasps"
+check "corpus gen expected verdicts are the reference's" test "$out" = "$(grep -v '^#' "$tmp/gen.grasps" | awk '{print $NF}')"
+run corpus gen --family boundary --n 7 --seed 2
+first=$out
+run corpus gen --family boundary --n 7 --seed 2
+check "corpus gen deterministic" test "$out" = "$first"
+run corpus gen --family nope --n 3
+check "corpus gen unknown family" test "$status" -eq 2
+check "corpus gen names the families" grep -q "known: infinity" "$tmp/err"
+run corpus gen --n 3
+check "corpus gen needs a family" test "$status" -eq 2
+run fuzz --help
+check "fuzz help" grep -q -- "--shard i/n" "$tmp/out"
+run fuzz --precision double --family generic
+check "fuzz needs a kernel" test "$status" -eq 2
+run fuzz --kernel zw --precision exact --family generic -o "$tmp/fz-bad"
+check "fuzz refuses a precision the kernel lacks" test "$status" -eq 2
+check "fuzz refusal writes nothing" test ! -e "$tmp/fz-bad"
+run fuzz --kernel ns --precision double --family generic --shard 3/3
+check "fuzz bad shard" test "$status" -eq 2
+run fuzz --kernel ns --precision double --family near:0
+check "fuzz bad near exponent" test "$status" -eq 2
+run fuzz --kernel ns --precision double --family copunctual,scaled --n 400 --seed 5 -o "$tmp/fz"
+check "fuzz status" test "$status" -eq 0
+for f in checkpoint disagreements.grasps shrunk.grasps summary.json summary.txt; do
+  check "fuzz writes $f" test -s "$tmp/fz/$f"
+done
+check "fuzz summary names the families" grep -q '"family": "scaled"' "$tmp/fz/summary.json"
+run classify --kernel hull-exact --precision exact "$tmp/fz/disagreements.grasps"
+check "fuzz findings carry the exact verdict" test "$out" = "$(grep -v '^#' "$tmp/fz/disagreements.grasps" | sed 's/ *#.*//' | awk '{print $NF}')"
+run fuzz --kernel ns --precision double --family copunctual,scaled --n 400 --seed 5 -o "$tmp/fz"
+check "fuzz rerun resumes" grep -q "resumed from" "$tmp/err"
+run fuzz --kernel ns --precision double --family copunctual,scaled --n 400 --seed 6 -o "$tmp/fz"
+check "fuzz refuses another campaign's directory" test "$status" -eq 1
+check "fuzz says which setting differs" grep -q "seed" "$tmp/err"
+run fuzz --kernel ns --precision double --family scaled --n 300 --expect-none --no-shrink -o "$tmp/fz-strict"
+check "fuzz --expect-none fails on a disagreement" test "$status" -eq 1
+run fuzz --kernel ns-hom --precision filtered --family scaled --n 300 --expect-none --no-shrink -o "$tmp/fz-filtered"
+check "fuzz --expect-none passes for filtered" test "$status" -eq 0
+for i in 0 1; do
+  run fuzz --kernel ns --precision double --family copunctual,scaled --n 400 --seed 5 --shard $i/2 -o "$tmp/sh$i"
+done
+run fuzz merge -o "$tmp/merged" "$tmp/sh1" "$tmp/sh0"
+check "fuzz merge status" test "$status" -eq 0
+check "fuzz merge equals one run" cmp -s "$tmp/merged/disagreements.grasps" "$tmp/fz/disagreements.grasps"
+run fuzz merge -o "$tmp/merged2" "$tmp/sh0"
+check "fuzz merge missing shard" test "$status" -eq 1
+check "fuzz merge names the missing shard" grep -q "shard 1/2 is missing" "$tmp/err"
+run fuzz merge "$tmp/sh0"
+check "fuzz merge needs -o" test "$status" -eq 2
+run fuzz report --kernels ns,bm --precisions double,filtered --family copunctual,generic --n 50 -o "$tmp/rep"
+check "fuzz report status" test "$status" -eq 0
+check "fuzz report csv rows" test "$(wc -l < "$tmp/rep/fuzz_report.csv")" -eq 9
+check "fuzz report svg" grep -q "<svg" "$tmp/rep/fuzz_report.svg"
+check "fuzz report markdown" grep -q "filtered/double" "$tmp/out"
+run fuzz report --kernels nope
+check "fuzz report unknown kernel" test "$status" -eq 2
+
 run frobnicate
 check "unknown command" test "$status" -eq 2
 
-echo "cli: $passes passed, $failures failed"
-test "$failures" -eq 0
+finish cli

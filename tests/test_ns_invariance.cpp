@@ -123,3 +123,28 @@ TEST_CASE("NS verdict is invariant under power-of-two scaling up to 2^+-600", "[
   WARN("double NS disagreed with the exact verdict on " << double_failures << " of " << checked
                                                         << " scaled grasps");
 }
+
+// Beyond double's range a position rounds to 0 or to infinity: the filtered
+// build must notice (a nonzero number rounded to 0 is no exact zero) and
+// decide exactly. Before the fix in from_rational<SemiStaticDouble>, ns-hom
+// filtered took every underflowed torque for an exact zero (found by the
+// verdict-agreement fuzzer).
+TEST_CASE("filtered NS stays exact when positions leave double's range", "[ns][invariance]") {
+  const auto seed = fc::test::seed(24);
+  INFO("seed " << seed);
+  long force_closure = 0;
+  for (const Grasp& g : sample(seed, 40)) {
+    const bool reference = fc::hull_exact_force_closure(g);
+    force_closure += reference;
+    for (int e : {-1200, -1080, 1030, 1200}) {
+      const Rational s = pow2(e);
+      const Grasp t = transformed(g, [&](Rational& x, Rational& y) { x *= s; y *= s; }, [](Rational&, Rational&) {});
+      INFO("positions times 2^" << e);
+      REQUIRE(fc::evaluate<fc::precision::Filtered>(fc::NsHomogeneousKernel{}, t) == fc::verdict(reference));
+      REQUIRE(fc::evaluate<fc::precision::Filtered>(fc::NsKernel{}, t) == fc::verdict(reference));
+      const Verdict iv = fc::evaluate<fc::precision::Interval>(fc::NsHomogeneousKernel{}, t);
+      if (iv != Verdict::Undecided) REQUIRE(iv == fc::verdict(reference));
+    }
+  }
+  CHECK(force_closure > 20);  // the samples include grasps the underflow would turn into "not FC"
+}

@@ -302,3 +302,28 @@ TEST_CASE("decimals agree with GMP's p/q parser on seeded random digit strings",
     CHECK(must_parse(text) == gmp(oracle.c_str()));
   }
 }
+
+// Found by the .grasps reader fuzzer: the reader took 0x1p400000, 1e100000
+// and 1e-100000 (short tokens within the limits), but their canonical forms
+// (120,000 decimal digits; a 100,001-digit denominator) are longer than a
+// token may be, so the written line did not read back; and 0x3p400000 and
+// 100e99999 were normalized to exponents past the reader's caps.
+TEST_CASE("format_rational keeps every number the reader accepts readable", "[rational_text]") {
+  for (const char* token : {"0x1p400000", "-0x1.8p399999", "1e100000", "1e-100000", "-3e-99999", "12345e99990",
+                            "0x1p-400000", "7e-100000",
+                            // normalizing would move these exponents past the caps
+                            "0x3p400000", "-0x0.8p-400000", "0x0.0003p-400000", "100e99999", "0.01e-99999",
+                            "-0.0123e-99999"}) {
+    INFO(token);
+    const auto q = fc::parse_rational(token);
+    REQUIRE(q);
+    const std::string text = fc::format_rational(*q);
+    CHECK(text.size() <= fc::kMaxRationalTokenLength);
+    const auto back = fc::parse_rational(text);
+    REQUIRE(back);
+    CHECK(*back == *q);
+  }
+  // Ordinary numbers keep their canonical forms.
+  CHECK(fc::format_rational(mpq_class(1, 3)) == "1/3");
+  CHECK(fc::format_rational(mpq_class(1000)) == "1000");
+}

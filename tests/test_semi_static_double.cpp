@@ -3,10 +3,13 @@
 // right or it refuses. Checked against mpq_class on the same programs.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
 
+#include "corpus/dyadic.hpp"
+#include "kernels/evaluate.hpp"
 #include "predicates/number_types.hpp"
 #include "test_support.hpp"
 
@@ -69,4 +72,39 @@ TEST_CASE("SemiStaticDouble refuses cancellation and knows exact zeros", "[semi_
   CHECK_FALSE(SemiStaticDouble::in_safe_range(0x1p-200));
   CHECK_FALSE(SemiStaticDouble::in_safe_range(0x1p200));
   CHECK(SemiStaticDouble::in_safe_range(0.0));
+}
+
+// The filter's power-of-two renormalization (kernels/evaluate.hpp): exact on
+// normal doubles, refused where it would hide a rounding.
+TEST_CASE("rescale_to_unit_size scales positions together and each edge alone, exactly", "[semi_static]") {
+  fc::Grasp g;
+  for (int i = 0; i < 3; ++i)
+    g.contacts[i] = fc::Contact::with_normal(mpq_class(3 + i) * fc::power_of_two(700), mpq_class(-1) * fc::power_of_two(690),
+                                             mpq_class(1) * fc::power_of_two(-600 + 100 * i), mpq_class(0), mpq_class(1, 2));
+  auto cg = fc::to_cone_grasp<fc::SemiStaticDouble>(g);
+  const auto before = cg;
+  CHECK_FALSE(fc::semi_static_range_ok(cg));
+  REQUIRE(fc::rescale_to_unit_size(cg));
+  CHECK(fc::semi_static_range_ok(cg));
+  // Positions: one factor, 2^-702, which makes the largest, 5 * 2^700, 5/4.
+  // Edges: each its own, bringing its larger component into [1, 2).
+  for (int i = 0; i < 3; ++i) {
+    CHECK(cg.c[i].x.value() == std::ldexp(before.c[i].x.value(), -702));
+    CHECK(cg.c[i].y.value() == std::ldexp(before.c[i].y.value(), -702));
+    CHECK(cg.c[i].x.magnitude() == std::ldexp(before.c[i].x.magnitude(), -702));
+    const double largest = std::max(std::fabs(cg.c[i].lx.value()), std::fabs(cg.c[i].ly.value()));
+    CHECK(largest >= 1.0);
+    CHECK(largest < 2.0);
+  }
+  // An input that rounded to zero (magnitude: the least subnormal) is refused.
+  fc::Grasp tiny = g;
+  tiny.contacts[0].x = fc::power_of_two(-1100);
+  auto ct = fc::to_cone_grasp<fc::SemiStaticDouble>(tiny);
+  const auto ct_before = ct;
+  CHECK_FALSE(fc::rescale_to_unit_size(ct));
+  CHECK(ct.c[0].y.value() == ct_before.c[0].y.value());  // left unchanged
+  // So is a subnormal one.
+  tiny.contacts[0].x = fc::power_of_two(-1060);
+  ct = fc::to_cone_grasp<fc::SemiStaticDouble>(tiny);
+  CHECK_FALSE(fc::rescale_to_unit_size(ct));
 }

@@ -32,22 +32,6 @@ using fc::test::contact;
 
 namespace {
 
-// A fresh directory under the system temp dir, removed at scope exit.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("fcstudy_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 fc::StudyOptions small_options(const std::string& cache) {
   fc::StudyOptions o;
   o.objects = {"b-ellipse", "h-hexagon"};
@@ -167,7 +151,7 @@ TEST_CASE("study kernels: the paper's order first, unknown names refused", "[stu
 }
 
 TEST_CASE("a small reproduce: exact NS agrees, counts repeat, the cache is reused and rebuilt", "[study]") {
-  TempDir dir("study");
+  fc::test::TempDir dir("study");
   const std::string cache = (dir.path / "cache").string();
   const fc::StudyOptions options = small_options(cache);
   const fc::StudyResult first = fc::run_study(options);

@@ -4,7 +4,6 @@
 // never read as verdicts. Writes leave no temporary file behind.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -20,21 +19,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("fcstudy_cache_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 fc::VerdictKey sample_key(int n = 10) {
   fc::VerdictKey k;
@@ -74,7 +58,7 @@ fc::CacheLoad load(const fs::path& p, const fc::VerdictKey& k, std::vector<std::
 }  // namespace
 
 TEST_CASE("verdict cache: a stored file loads back exactly", "[verdict_cache]") {
-  TempDir dir;
+  fc::test::TempDir dir("cache");
   // 120 triples (a multiple of 8) and 220 (not: padding bits in the last byte).
   for (int n : {10, 12}) {
     const fc::VerdictKey key = sample_key(n);
@@ -99,12 +83,12 @@ TEST_CASE("verdict cache: a stored file loads back exactly", "[verdict_cache]") 
 }
 
 TEST_CASE("verdict cache: a missing file is a miss, not an error", "[verdict_cache]") {
-  TempDir dir;
+  fc::test::TempDir dir("cache");
   CHECK(load(dir.path / "nothing.verdicts", sample_key()).status == fc::CacheLoadStatus::Missing);
 }
 
 TEST_CASE("verdict cache: every mismatch and corruption is refused with a reason", "[verdict_cache]") {
-  TempDir dir;
+  fc::test::TempDir dir("cache");
   const fc::VerdictKey key = sample_key(12);
   const auto verdicts = sample_verdicts(220, fc::test::seed(3));
   const fs::path path = dir.path / key.file_name();

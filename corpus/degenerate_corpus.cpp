@@ -1,0 +1,181 @@
+#include "corpus/degenerate_corpus.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "corpus/dyadic.hpp"
+#include "corpus/grasp_families.hpp"
+
+namespace fc {
+
+namespace {
+
+const char* const kNearPrefix = "near:";
+
+// splitmix64's finalizer: decorrelates neighbouring (seed, family, index)
+// triples before they seed the Mersenne twister.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+std::uint64_t grasp_seed(const FamilySpec& f, std::uint64_t seed, std::uint64_t index) {
+  const std::uint64_t family_tag =
+      static_cast<std::uint64_t>(f.family) * 1009 + static_cast<std::uint64_t>(f.near_exponent);
+  return mix(mix(mix(seed) ^ family_tag) ^ index);
+}
+
+GraspFamily generator_family(CorpusFamily f) {
+  switch (f) {
+    case CorpusFamily::Infinity: return GraspFamily::AtInfinity;
+    case CorpusFamily::Collinear: return GraspFamily::SharedLine;
+    case CorpusFamily::Copunctual: return GraspFamily::Repeated;
+    case CorpusFamily::Boundary: return GraspFamily::Concurrent;
+    default: return GraspFamily::Generic;
+  }
+}
+
+const CorpusFamily kExactDegeneracies[] = {CorpusFamily::Infinity, CorpusFamily::Collinear,
+                                           CorpusFamily::Copunctual, CorpusFamily::Boundary};
+
+// The twelve coordinates of a normal-form grasp a move may touch.
+std::vector<mpq_class*> coordinates(Grasp& g) {
+  std::vector<mpq_class*> out;
+  for (Contact& c : g.contacts)
+    for (mpq_class* v : {&c.x, &c.y, &c.nx, &c.ny}) out.push_back(v);
+  return out;
+}
+
+Grasp near_grasp(const FamilySpec& f, GraspGenerator& gen) {
+  Grasp g = gen.next(generator_family(kExactDegeneracies[gen.integer(0, 3)]));
+  std::vector<mpq_class*> coords = coordinates(g);
+  const bool by_ulp = f.near_exponent == 0 && gen.integer(0, 1) == 0;
+  const int k = f.near_exponent > 0 ? f.near_exponent : static_cast<int>(gen.integer(8, 52));
+  const int sign = gen.integer(0, 1) ? 1 : -1;
+  if (by_ulp) {
+    mpq_class& v = *coords[gen.integer(0, 11)];
+    v += sign * ulp_of(v);
+  } else {  // a relative move needs a nonzero number; every normal has one
+    std::vector<mpq_class*> nonzero;
+    for (mpq_class* v : coords)
+      if (sgn(*v) != 0) nonzero.push_back(v);
+    mpq_class& v = *nonzero[gen.integer(0, static_cast<std::int64_t>(nonzero.size()) - 1)];
+    v *= 1 + sign * power_of_two(-k);
+  }
+  return g;
+}
+
+Grasp scaled_grasp(std::uint64_t seed, std::uint64_t index, GraspGenerator& gen) {
+  static const CorpusFamily bases[] = {CorpusFamily::Infinity, CorpusFamily::Collinear, CorpusFamily::Copunctual,
+                                       CorpusFamily::Boundary, CorpusFamily::Near,      CorpusFamily::Generic};
+  FamilySpec base;
+  base.family = bases[gen.integer(0, 5)];
+  Grasp g = corpus_grasp(base, seed ^ 0x5ca1edULL, index);
+  const mpq_class position_scale = power_of_two(static_cast<long>(gen.integer(-700, 700)));
+  const mpq_class normal_scale = power_of_two(static_cast<long>(gen.integer(-700, 700)));
+  for (Contact& c : g.contacts) {
+    c.x *= position_scale;
+    c.y *= position_scale;
+    c.nx *= normal_scale;
+    c.ny *= normal_scale;
+  }
+  return g;
+}
+
+}  // namespace
+
+std::string FamilySpec::name() const {
+  for (const FamilyInfo& f : corpus_families())
+    if (f.family == family)
+      return family == CorpusFamily::Near && near_exponent > 0 ? kNearPrefix + std::to_string(near_exponent)
+                                                               : f.name;
+  return "?";
+}
+
+const std::vector<FamilyInfo>& corpus_families() {
+  static const std::vector<FamilyInfo> families = {
+      {CorpusFamily::Infinity, "infinity",
+       "wrenches of exactly zero torque about the origin: dual points at infinity"},
+      {CorpusFamily::Collinear, "collinear",
+       "contacts on one line with equal normals, parallel faces: collinear dual points (Fig. 8)"},
+      {CorpusFamily::Copunctual, "copunctual", "a contact repeated: identical dual points"},
+      {CorpusFamily::Boundary, "boundary",
+       "concurrent lines of action of one edge per contact: three dependent wrenches (a dual point on a hull edge)"},
+      {CorpusFamily::Near, "near",
+       "an exact degeneracy with one coordinate moved by one ulp or by 2^-k (near:K fixes k)"},
+      {CorpusFamily::Scaled, "scaled",
+       "any family with positions x 2^e and normals x 2^f, e, f in [-700, 700]: double over- and underflow"},
+      {CorpusFamily::Generic, "generic", "the control: random contacts on a 2^-16 grid"},
+  };
+  return families;
+}
+
+std::optional<FamilySpec> parse_family(std::string_view text, std::string* why) {
+  const std::string_view prefix = kNearPrefix;
+  if (text.substr(0, prefix.size()) == prefix) {
+    const std::string digits(text.substr(prefix.size()));
+    char* end = nullptr;
+    const long k = digits.empty() || digits.size() > 4 || digits[0] == '-' || digits[0] == '+'
+                       ? 0
+                       : std::strtol(digits.c_str(), &end, 10);
+    if (k < 1 || k > 1000 || (end && *end != '\0')) {
+      if (why) *why = "near:K needs an integer K from 1 to 1000 (the move is 2^-K, relative)";
+      return std::nullopt;
+    }
+    return FamilySpec{CorpusFamily::Near, static_cast<int>(k)};
+  }
+  std::string known;
+  for (const FamilyInfo& f : corpus_families()) {
+    if (f.name == text) return FamilySpec{f.family, 0};
+    known += (known.empty() ? "" : ", ") + f.name;
+  }
+  if (why) *why = "unknown family '" + std::string(text) + "' (known: " + known + ", near:K)";
+  return std::nullopt;
+}
+
+std::optional<std::vector<FamilySpec>> parse_family_list(std::string_view text, std::string* why) {
+  std::vector<FamilySpec> out;
+  if (text == "all") {
+    for (const FamilyInfo& f : corpus_families()) out.push_back(FamilySpec{f.family, 0});
+    return out;
+  }
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string_view item = text.substr(start, comma == std::string_view::npos ? comma : comma - start);
+    const auto f = parse_family(item, why);
+    if (!f) return std::nullopt;
+    for (const FamilySpec& seen : out)
+      if (seen == *f) {
+        if (why) *why = "family '" + f->name() + "' is listed twice";
+        return std::nullopt;
+      }
+    out.push_back(*f);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+mpq_class ulp_of(const mpq_class& v) {
+  constexpr long kMinExponent = -1074;  // the least subnormal
+  if (sgn(v) == 0) return power_of_two(kMinExponent);
+  const long e = floor_log2(v);
+  return power_of_two(std::max(e - 52, kMinExponent));
+}
+
+Grasp corpus_grasp(const FamilySpec& family, std::uint64_t seed, std::uint64_t index) {
+  // near:K moves off binary-input degeneracies, so that its only degeneracy
+  // of any size is the planted 2^-K (see the header).
+  const bool binary_inputs = family.family == CorpusFamily::Near && family.near_exponent > 0;
+  GraspGenerator gen(grasp_seed(family, seed, index), binary_inputs);
+  switch (family.family) {
+    case CorpusFamily::Near: return near_grasp(family, gen);
+    case CorpusFamily::Scaled: return scaled_grasp(seed, index, gen);
+    default: return gen.next(generator_family(family.family));
+  }
+}
+
+}  // namespace fc

@@ -1,0 +1,303 @@
+#include "fuzz/campaign.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "corpus/durable_file.hpp"
+#include "fuzz/findings_file.hpp"
+#include "fuzz/shrink.hpp"
+#include "reports/parallel.hpp"
+#include "reports/study.hpp"
+
+namespace fc {
+
+namespace {
+
+const PrecisionChoice kExact{PrecisionChoice::Kind::Exact};
+
+// Grasps per batch: each batch ends with one append of its findings, and at
+// most once a second with a checkpoint.
+constexpr std::uint64_t kBatch = 1024;
+constexpr double kCheckpointSeconds = 1.0;
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool exists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
+}
+
+struct Outcome {
+  Verdict got = Verdict::Undecided;
+  bool exact = false;
+  FilterStats filter;
+  std::optional<Grasp> grasp;       // kept for disagreements only
+  std::optional<ShrinkResult> shrunk;
+  Verdict shrunk_got = Verdict::Undecided;
+  bool input_rounding = false;  // double builds: the rounded input's exact verdict already differs
+};
+
+bool disagrees(Verdict got, bool exact) { return got != Verdict::Undecided && got != verdict(exact); }
+
+Outcome test_one(const CampaignConfig& c, const FamilySpec& family, std::uint64_t index) {
+  Outcome o;
+  Grasp g = corpus_grasp(family, c.seed, index);
+  Classifier build(c.kernel, c.precision, c.options);
+  Classifier reference(c.reference, kExact);
+  o.got = build.classify(g);
+  o.exact = reference.classify(g) == Verdict::ForceClosure;
+  o.filter = build.stats().filter;
+  if (!disagrees(o.got, o.exact)) return o;
+  g.expected = o.exact;
+  if (c.precision.kind == PrecisionChoice::Kind::Double) {
+    try {
+      o.input_rounding = error_cause(g, o.exact) == ErrorCause::InputRounding;
+    } catch (const std::domain_error&) {  // a number beyond double's range: rounding it is the error
+      o.input_rounding = true;
+    }
+  }
+  if (c.shrink_budget > 0) {
+    auto still = [&](const Grasp& candidate) {
+      return disagrees(build.classify(candidate), reference.classify(candidate) == Verdict::ForceClosure);
+    };
+    ShrinkResult r = shrink_grasp(g, still, c.shrink_budget);
+    if (r.simplified) {
+      r.grasp.expected = reference.classify(r.grasp) == Verdict::ForceClosure;
+      o.shrunk_got = build.classify(r.grasp);
+      o.shrunk = std::move(r);
+    }
+  }
+  o.grasp = std::move(g);
+  return o;
+}
+
+// Drops the findings past the checkpoint and checks that the rest are
+// exactly the disagreements it counts.
+void reconcile_findings(const CampaignState& s, const CampaignFiles& files) {
+  std::map<std::string, std::size_t> slot;
+  for (std::size_t i = 0; i < s.config.families.size(); ++i) slot[s.config.families[i].name()] = i;
+  auto counted = [&](const FindingTag& t) {
+    const auto it = slot.find(t.family);
+    return it != slot.end() && t.index < s.families[it->second].cursor;
+  };
+  for (const std::string* path : {&files.disagreements, &files.shrunk}) {
+    const bool is_disagreements = path == &files.disagreements;
+    std::vector<std::uint64_t> per_family(s.families.size(), 0);
+    std::string kept = findings_header(s.config, is_disagreements ? "disagreements" : "shrunk disagreements");
+    for (const FindingLine& f : read_findings(*path)) {
+      if (!counted(f.tag)) continue;
+      ++per_family[slot[f.tag.family]];
+      kept += f.text + "\n";
+    }
+    for (std::size_t i = 0; i < s.families.size(); ++i) {
+      const std::uint64_t want = is_disagreements ? s.families[i].disagreements : s.families[i].shrunk;
+      if (per_family[i] != want)
+        throw std::runtime_error(*path + " holds " + std::to_string(per_family[i]) + " findings of family " +
+                                 s.config.families[i].name() + " but the checkpoint counts " +
+                                 std::to_string(want) + "; the campaign directory is damaged");
+    }
+    write_file_atomically(*path, kept);
+  }
+}
+
+CampaignState start_or_resume(const CampaignConfig& config, const CampaignFiles& files, bool& resumed) {
+  resumed = exists(files.checkpoint);
+  if (!resumed) {
+    for (const std::string* p : {&files.disagreements, &files.shrunk})
+      if (exists(*p))
+        throw std::runtime_error(*p + " exists but " + files.checkpoint +
+                                 " does not: it is not this campaign's; choose an empty directory");
+    CampaignState s = CampaignState::start(config);
+    write_file_atomically(files.disagreements, findings_header(config, "disagreements"));
+    write_file_atomically(files.shrunk, findings_header(config, "shrunk disagreements"));
+    write_file_atomically(files.checkpoint, format_state(s));
+    return s;
+  }
+  CampaignState s = parse_state(read_file(files.checkpoint), files.checkpoint);
+  const std::string diff = config.difference(s.config);
+  if (!diff.empty())
+    throw std::runtime_error(files.checkpoint + " is the checkpoint of another campaign (" + diff +
+                             "); use another output directory, or delete it to start over");
+  reconcile_findings(s, files);
+  return s;
+}
+
+std::string rate(std::uint64_t part, std::uint64_t whole) {
+  std::ostringstream s;
+  s.precision(6);
+  s << (whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole));
+  return s.str();
+}
+
+void json_tally(std::ostream& out, const FamilyTally& t) {
+  out << "\"tested\": " << t.tested << ", \"disagreements\": " << t.disagreements
+      << ", \"rate\": " << rate(t.disagreements, t.tested) << ", \"false_force_closure\": " << t.false_force_closure
+      << ", \"missed_force_closure\": " << t.missed_force_closure << ", \"undecided\": " << t.undecided
+      << ", \"input_rounding\": " << t.input_rounding << ", \"exact_force_closure\": " << t.exact_force_closure << ", \"filter_evaluations\": "
+      << t.filter.evaluations << ", \"filter_fallbacks\": " << t.filter.fallbacks
+      << ", \"fallback_rate\": " << rate(t.filter.fallbacks, t.filter.evaluations) << ", \"shrunk\": " << t.shrunk;
+}
+
+}  // namespace
+
+CampaignFiles CampaignFiles::in(const std::string& dir, const std::string& checkpoint) {
+  const std::filesystem::path d(dir);
+  CampaignFiles f;
+  f.checkpoint = checkpoint.empty() ? (d / "checkpoint").string() : checkpoint;
+  f.disagreements = (d / "disagreements.grasps").string();
+  f.shrunk = (d / "shrunk.grasps").string();
+  f.summary_json = (d / "summary.json").string();
+  f.summary_txt = (d / "summary.txt").string();
+  return f;
+}
+
+std::string findings_header(const CampaignConfig& c, const char* what) {
+  return "# fcstudy fuzz " + std::string(what) + ": kernel " + c.kernel + ", precision " + c.precision.name() +
+         ", against " + c.reference + " (exact); seed " + std::to_string(c.seed) + ", n " + std::to_string(c.n) +
+         " per family; the last token is the exact verdict\n";
+}
+
+CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& files,
+                         const std::function<void(const CampaignProgress&)>& progress) {
+  // Refuse a bad kernel, precision or reference before touching any file.
+  Classifier(config.kernel, config.precision, config.options);
+  Classifier(config.reference, kExact);
+  if (config.families.empty()) throw std::invalid_argument("a campaign needs at least one family");
+
+  CampaignRun run;
+  run.state = start_or_resume(config, files, run.resumed);
+  CampaignState& s = run.state;
+  run.already_tested = s.total().tested;
+  const auto [lo, hi] = shard_range(config.n, config.shard);
+  const int threads = resolve_thread_count(config.threads);
+
+  using Clock = std::chrono::steady_clock;
+  const double seconds_before = s.seconds;
+  const auto began = Clock::now();
+  auto last_checkpoint = began;
+  auto checkpoint = [&] {
+    s.seconds = seconds_before + std::chrono::duration<double>(Clock::now() - began).count();
+    write_file_atomically(files.checkpoint, format_state(s));
+    last_checkpoint = Clock::now();
+  };
+
+  for (std::size_t slot = 0; slot < config.families.size(); ++slot) {
+    const FamilySpec& family = config.families[slot];
+    FamilyTally& t = s.families[slot];
+    while (t.cursor < hi) {
+      const std::uint64_t first = t.cursor, count = std::min(kBatch, hi - t.cursor);
+      std::vector<Outcome> outcomes(count);
+      parallel_sum(count, threads, [&](std::size_t i) -> std::uint64_t {
+        outcomes[i] = test_one(config, family, first + i);
+        return 0;
+      });
+      std::string found, shrunk;
+      FamilyTally batch;
+      for (std::uint64_t i = 0; i < count; ++i) {
+        const Outcome& o = outcomes[i];
+        ++batch.tested;
+        batch.exact_force_closure += o.exact;
+        batch.undecided += o.got == Verdict::Undecided;
+        batch.filter.evaluations += o.filter.evaluations;
+        batch.filter.fallbacks += o.filter.fallbacks;
+        if (!o.grasp) continue;
+        ++batch.disagreements;
+        (o.exact ? batch.missed_force_closure : batch.false_force_closure) += 1;
+        batch.input_rounding += o.input_rounding;
+        const char* cause = config.precision.kind != PrecisionChoice::Kind::Double ? ""
+                            : o.input_rounding                                    ? "cause=input-rounding"
+                                                                                  : "cause=arithmetic";
+        found += format_finding(*o.grasp, {"found", family.name(), first + i, o.got, cause});
+        if (o.shrunk) {
+          ++batch.shrunk;
+          const std::string sizes = "bits=" + std::to_string(grasp_size_bits(*o.grasp)) + "->" +
+                                    std::to_string(grasp_size_bits(o.shrunk->grasp));
+          shrunk += format_finding(o.shrunk->grasp, {"shrunk", family.name(), first + i, o.shrunk_got, sizes});
+        }
+      }
+      if (!found.empty()) append_durably(files.disagreements, found);
+      if (!shrunk.empty()) append_durably(files.shrunk, shrunk);
+      batch.cursor = count;
+      t += batch;
+      if (progress) progress({family, t.cursor - lo, hi - lo, t.disagreements});
+      if (t.cursor == hi || std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= kCheckpointSeconds)
+        checkpoint();
+    }
+    if (progress) progress({family, t.cursor - lo, hi - lo, t.disagreements});
+  }
+  checkpoint();
+  write_summaries(s, files);
+  return run;
+}
+
+void write_summary_json(std::ostream& out, const CampaignState& s) {
+  const CampaignConfig& c = s.config;
+  const auto [lo, hi] = shard_range(c.n, c.shard);
+  out << "{\n  \"campaign\": {\"kernel\": \"" << c.kernel << "\", \"precision\": \"" << c.precision.name()
+      << "\", \"reference\": \"" << c.reference << "\", \"seed\": " << c.seed << ", \"n\": " << c.n
+      << ", \"shard\": \"" << c.shard.name() << "\", \"indices\": [" << lo << ", " << hi
+      << "], \"complete\": " << (s.complete() ? "true" : "false") << "},\n  \"families\": [\n";
+  for (std::size_t i = 0; i < s.families.size(); ++i) {
+    out << "    {\"family\": \"" << c.families[i].name() << "\", ";
+    json_tally(out, s.families[i]);
+    out << "}" << (i + 1 < s.families.size() ? "," : "") << "\n";
+  }
+  out << "  ],\n  \"total\": {";
+  json_tally(out, s.total());
+  out << "},\n  \"seconds\": " << s.seconds << "\n}\n";
+}
+
+void write_summary_text(std::ostream& out, const CampaignState& s) {
+  const CampaignConfig& c = s.config;
+  out << "fuzz campaign: " << c.kernel << " " << c.precision.name() << " against " << c.reference
+      << " (exact), seed " << c.seed << ", " << c.n << " grasps per family, shard " << c.shard.name()
+      << (s.complete() ? "" : " (incomplete)") << "\n\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%-11s %9s %9s %9s %7s %7s %9s %8s %9s %7s\n", "family", "tested", "disagree",
+                "rate", "false1", "false0", "undecided", "rounding", "fallback", "shrunk");
+  out << line;
+  auto row = [&](const std::string& name, const FamilyTally& t) {
+    const double r = t.tested ? 100.0 * static_cast<double>(t.disagreements) / static_cast<double>(t.tested) : 0;
+    const double fb = t.filter.evaluations ? 100.0 * static_cast<double>(t.filter.fallbacks) /
+                                                 static_cast<double>(t.filter.evaluations)
+                                           : 0;
+    std::snprintf(line, sizeof line, "%-11s %9llu %9llu %8.3f%% %7llu %7llu %9llu %8llu %8.2f%% %7llu\n", name.c_str(),
+                  static_cast<unsigned long long>(t.tested), static_cast<unsigned long long>(t.disagreements), r,
+                  static_cast<unsigned long long>(t.false_force_closure),
+                  static_cast<unsigned long long>(t.missed_force_closure),
+                  static_cast<unsigned long long>(t.undecided), static_cast<unsigned long long>(t.input_rounding), fb,
+                  static_cast<unsigned long long>(t.shrunk));
+    out << line;
+  };
+  for (std::size_t i = 0; i < s.families.size(); ++i) row(c.families[i].name(), s.families[i]);
+  row("total", s.total());
+  out << "\nfalse1 = said force closure, exact says not; false0 = the reverse; rounding = (double\n"
+         "builds) disagreements already in the exact verdict of the input rounded to doubles, the rest\n"
+         "being the arithmetic's; fallback = filtered evaluations that needed exact arithmetic;\n"
+         "shrunk = disagreements with a simpler grasp found.\n";
+  std::snprintf(line, sizeof line, "%.1f s of work\n", s.seconds);
+  out << line;
+}
+
+void write_summaries(const CampaignState& s, const CampaignFiles& files) {
+  std::ostringstream json, text;
+  write_summary_json(json, s);
+  write_summary_text(text, s);
+  write_file_atomically(files.summary_json, json.str());
+  write_file_atomically(files.summary_txt, text.str());
+}
+
+}  // namespace fc

@@ -1,0 +1,61 @@
+// A differential fuzz campaign: grasps of the chosen families go through the
+// build under test (kernel x precision) and through the exact reference; the
+// disagreements are counted per family, saved as they are found, and shrunk.
+//
+// The campaign lives in one directory:
+//   checkpoint            the state (fuzz/campaign_state.hpp), replaced atomically
+//   disagreements.grasps  every disagreement, with its exact verdict
+//   shrunk.grasps         for each one a simpler grasp that still disagrees
+//   summary.json          counts and rates per family (for scripts)
+//   summary.txt           the same as a table (for people)
+//
+// Safe to kill at any moment. The order of writes makes it so: a batch's
+// findings are appended and fsynced before the checkpoint that counts them
+// is renamed into place; on resume, findings past the checkpoint (from a
+// batch the checkpoint does not count) are dropped, since the resumed run
+// finds them again, and those before it must match its counts exactly.
+// Results do not depend on the thread count or on where a run was stopped.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+
+#include "fuzz/campaign_state.hpp"
+
+namespace fc {
+
+struct CampaignFiles {
+  std::string checkpoint, disagreements, shrunk, summary_json, summary_txt;
+  // The files in `dir`; a non-empty `checkpoint` overrides where the state goes.
+  static CampaignFiles in(const std::string& dir, const std::string& checkpoint = "");
+};
+
+struct CampaignProgress {
+  const FamilySpec& family;
+  std::uint64_t done, total;  // of this family, in this shard
+  std::uint64_t disagreements;
+};
+
+struct CampaignRun {
+  CampaignState state;
+  bool resumed = false;
+  std::uint64_t already_tested = 0;  // grasps the checkpoint had counted when this run began
+};
+
+// Runs (or resumes) the campaign to completion and writes the summaries.
+// Throws std::invalid_argument for a configuration the registry refuses and
+// std::runtime_error for a checkpoint of another campaign, findings that do
+// not match their checkpoint, or a file that cannot be written.
+CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& files,
+                         const std::function<void(const CampaignProgress&)>& progress = {});
+
+// The summaries of a state, as run_campaign and the merge write them.
+void write_summary_json(std::ostream& out, const CampaignState& s);
+void write_summary_text(std::ostream& out, const CampaignState& s);
+void write_summaries(const CampaignState& s, const CampaignFiles& files);
+
+// The first line of both finding files: which build against which reference.
+std::string findings_header(const CampaignConfig& c, const char* what);
+
+}  // namespace fc

@@ -1,0 +1,215 @@
+#include "fuzz/campaign_state.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+namespace fc {
+
+namespace {
+
+const char* const kMagic = "fcstudy fuzz state v1";
+
+bool parse_u64(const std::string& s, std::uint64_t& v) {
+  if (s.empty() || s.size() > 20 || s[0] == '-' || s[0] == '+') return false;
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long x = std::strtoull(s.c_str(), &end, 10);
+  if (errno != 0 || *end != '\0') return false;
+  v = x;
+  return true;
+}
+
+std::string family_list(const std::vector<FamilySpec>& families) {
+  std::string s;
+  for (const FamilySpec& f : families) s += (s.empty() ? "" : ",") + f.name();
+  return s;
+}
+
+std::string exact_double(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// The tally's fields in file order; one table drives the writer and the reader.
+struct TallyField {
+  const char* name;
+  std::uint64_t FamilyTally::*member;
+};
+const TallyField kTallyFields[] = {
+    {"cursor", &FamilyTally::cursor},
+    {"tested", &FamilyTally::tested},
+    {"disagreements", &FamilyTally::disagreements},
+    {"false_force_closure", &FamilyTally::false_force_closure},
+    {"missed_force_closure", &FamilyTally::missed_force_closure},
+    {"undecided", &FamilyTally::undecided},
+    {"input_rounding", &FamilyTally::input_rounding},
+    {"exact_force_closure", &FamilyTally::exact_force_closure},
+    {"shrunk", &FamilyTally::shrunk},
+};
+
+}  // namespace
+
+std::optional<Shard> parse_shard(std::string_view text, std::string* why) {
+  const std::size_t slash = text.find('/');
+  Shard s;
+  if (slash != std::string_view::npos && parse_u64(std::string(text.substr(0, slash)), s.index) &&
+      parse_u64(std::string(text.substr(slash + 1)), s.count) && s.count >= 1 && s.count <= 1000000 &&
+      s.index < s.count)
+    return s;
+  if (why) *why = "a shard is i/n with 0 <= i < n <= 1000000, got '" + std::string(text) + "'";
+  return std::nullopt;
+}
+
+std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t n, const Shard& shard) {
+  // n * i / count without overflow: n < 2^40 is enforced by the callers' limits.
+  const auto at = [&](std::uint64_t i) {
+    return static_cast<std::uint64_t>(static_cast<unsigned __int128>(n) * i / shard.count);
+  };
+  return {at(shard.index), at(shard.index + 1)};
+}
+
+std::string CampaignConfig::difference(const CampaignConfig& o) const {
+  auto diff = [](const char* what, const std::string& a, const std::string& b) {
+    return a == b ? std::string() : std::string(what) + " " + a + " != " + b;
+  };
+  for (const std::string& d :
+       {diff("kernel", kernel, o.kernel), diff("precision", precision.name(), o.precision.name()),
+        diff("reference", reference, o.reference),
+        diff("zc_epsilon", exact_double(options.zc_epsilon), exact_double(o.options.zc_epsilon)),
+        diff("families", family_list(families), family_list(o.families)),
+        diff("n", std::to_string(n), std::to_string(o.n)), diff("seed", std::to_string(seed), std::to_string(o.seed)),
+        diff("shard", shard.name(), o.shard.name()),
+        diff("shrink_budget", std::to_string(shrink_budget), std::to_string(o.shrink_budget))})
+    if (!d.empty()) return d;
+  return "";
+}
+
+FamilyTally& FamilyTally::operator+=(const FamilyTally& o) {
+  for (const TallyField& f : kTallyFields) this->*f.member += o.*f.member;
+  filter.evaluations += o.filter.evaluations;
+  filter.fallbacks += o.filter.fallbacks;
+  return *this;
+}
+
+CampaignState CampaignState::start(const CampaignConfig& config) {
+  CampaignState s;
+  s.config = config;
+  s.families.resize(config.families.size());
+  for (FamilyTally& t : s.families) t.cursor = shard_range(config.n, config.shard).first;
+  return s;
+}
+
+bool CampaignState::complete() const {
+  const std::uint64_t hi = shard_range(config.n, config.shard).second;
+  for (const FamilyTally& t : families)
+    if (t.cursor < hi) return false;
+  return true;
+}
+
+FamilyTally CampaignState::total() const {
+  FamilyTally sum;
+  for (const FamilyTally& t : families) sum += t;
+  sum.cursor = 0;  // meaningless over families
+  return sum;
+}
+
+std::string format_state(const CampaignState& s) {
+  const CampaignConfig& c = s.config;
+  std::ostringstream out;
+  out << kMagic << '\n'
+      << "kernel " << c.kernel << '\n'
+      << "precision " << c.precision.name() << '\n'
+      << "reference " << c.reference << '\n'
+      << "zc_epsilon " << exact_double(c.options.zc_epsilon) << '\n'
+      << "seed " << c.seed << '\n'
+      << "n " << c.n << '\n'
+      << "shard " << c.shard.name() << '\n'
+      << "shrink_budget " << c.shrink_budget << '\n'
+      << "families " << family_list(c.families) << '\n';
+  for (std::size_t i = 0; i < s.families.size(); ++i) {
+    const FamilyTally& t = s.families[i];
+    out << "family " << c.families[i].name();
+    for (const TallyField& f : kTallyFields) out << ' ' << f.name << ' ' << t.*f.member;
+    out << " filter_evaluations " << t.filter.evaluations << " filter_fallbacks " << t.filter.fallbacks << '\n';
+  }
+  out << "seconds " << exact_double(s.seconds) << '\n' << "end\n";
+  return out.str();
+}
+
+CampaignState parse_state(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  std::size_t number = 0;
+  auto fail = [&](const std::string& why) -> CampaignState {
+    throw std::runtime_error(name + ":" + std::to_string(number) + ": " + why);
+  };
+  auto next = [&](const char* key) -> std::string {
+    ++number;
+    if (!std::getline(in, line)) fail(std::string("missing '") + key + "' line");
+    const std::string prefix = std::string(key) + " ";
+    if (line.compare(0, prefix.size(), prefix) != 0) fail(std::string("expected '") + key + " ...', got '" + line + "'");
+    return line.substr(prefix.size());
+  };
+  ++number;
+  if (!std::getline(in, line) || line != kMagic) fail(std::string("not a fuzz checkpoint (no '") + kMagic + "' line)");
+  CampaignState s;
+  CampaignConfig& c = s.config;
+  std::string why;
+  c.kernel = next("kernel");
+  const auto precision = parse_precision(next("precision"), &why);
+  if (!precision) fail(why);
+  c.precision = *precision;
+  c.reference = next("reference");
+  {
+    const std::string eps = next("zc_epsilon");
+    char* end = nullptr;
+    c.options.zc_epsilon = std::strtod(eps.c_str(), &end);
+    if (eps.empty() || *end != '\0') fail("bad zc_epsilon '" + eps + "'");
+  }
+  if (!parse_u64(next("seed"), c.seed)) fail("bad seed");
+  if (!parse_u64(next("n"), c.n)) fail("bad n");
+  const auto shard = parse_shard(next("shard"), &why);
+  if (!shard) fail(why);
+  c.shard = *shard;
+  std::uint64_t budget = 0;
+  if (!parse_u64(next("shrink_budget"), budget) || budget > 1000000) fail("bad shrink_budget");
+  c.shrink_budget = static_cast<int>(budget);
+  const auto families = parse_family_list(next("families"), &why);
+  if (!families) fail(why);
+  c.families = *families;
+  for (const FamilySpec& f : c.families) {
+    std::istringstream fields(next("family"));
+    std::string family, key;
+    fields >> family;
+    if (family != f.name()) fail("expected family " + f.name() + ", got '" + family + "'");
+    FamilyTally t;
+    for (const TallyField& field : kTallyFields) {
+      std::string v;
+      if (!(fields >> key >> v) || key != field.name || !parse_u64(v, t.*field.member))
+        fail(std::string("bad or missing '") + field.name + "' in family " + family);
+    }
+    std::string ve, vf;
+    if (!(fields >> key >> ve) || key != "filter_evaluations" || !parse_u64(ve, t.filter.evaluations) ||
+        !(fields >> key >> vf) || key != "filter_fallbacks" || !parse_u64(vf, t.filter.fallbacks))
+      fail("bad or missing filter counts in family " + family);
+    const auto [lo, hi] = shard_range(c.n, c.shard);
+    if (t.cursor < lo || t.cursor > hi || t.tested != t.cursor - lo || t.disagreements > t.tested)
+      fail("inconsistent counts in family " + family);
+    s.families.push_back(t);
+  }
+  {
+    const std::string secs = next("seconds");
+    char* end = nullptr;
+    s.seconds = std::strtod(secs.c_str(), &end);
+    if (secs.empty() || *end != '\0') fail("bad seconds '" + secs + "'");
+  }
+  ++number;
+  if (!std::getline(in, line) || line != "end") fail("missing 'end' line (a truncated checkpoint)");
+  return s;
+}
+
+}  // namespace fc

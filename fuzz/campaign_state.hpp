@@ -1,0 +1,101 @@
+// What a fuzz campaign is (its configuration) and how far it has come (its
+// tallies), and the checkpoint file that holds both. The checkpoint is the
+// campaign's only state: a run killed at any moment resumes from it, and
+// shards run on separate machines are merged from theirs.
+//
+//   fcstudy fuzz state v1
+//   kernel ns
+//   precision double
+//   reference hull-exact
+//   zc_epsilon 9.9999999999999995e-07
+//   seed 1
+//   n 10000
+//   shard 0/1
+//   shrink_budget 400
+//   families infinity,collinear
+//   family infinity cursor 10000 tested 10000 disagreements 12 ...
+//   family collinear cursor 2048 tested 2048 disagreements 3 ...
+//   seconds 12.5
+//   end
+//
+// A family's cursor is the next index to test; the shard tests indices
+// [lo, hi) of every family (shard_range), so the family is done when the
+// cursor reaches hi.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "corpus/degenerate_corpus.hpp"
+#include "kernels/evaluate.hpp"
+#include "kernels/registry.hpp"
+
+namespace fc {
+
+struct Shard {
+  std::uint64_t index = 0;
+  std::uint64_t count = 1;
+  std::string name() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+
+// Parses "i/n" with 0 <= i < n <= 1000000.
+std::optional<Shard> parse_shard(std::string_view text, std::string* why);
+
+// The indices [lo, hi) of each family that shard i of n tests: contiguous
+// ranges that partition [0, n) exactly.
+std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t n, const Shard& shard);
+
+struct CampaignConfig {
+  std::string kernel = "ns";
+  PrecisionChoice precision;
+  std::string reference = "hull-exact";  // run at precision exact
+  KernelOptions options;
+  std::vector<FamilySpec> families;
+  std::uint64_t n = 10000;  // grasps per family, over all shards
+  std::uint64_t seed = 1;
+  Shard shard;
+  int shrink_budget = 400;  // evaluations per disagreement; 0 = no shrinking
+  int threads = 0;          // 0 = all cores; not part of the checkpoint (results do not depend on it)
+
+  // Empty if the two describe the same campaign (threads aside), else the
+  // first difference, e.g. "seed 1 != 2".
+  std::string difference(const CampaignConfig& other) const;
+};
+
+struct FamilyTally {
+  std::uint64_t cursor = 0;  // next index to test
+  std::uint64_t tested = 0;
+  std::uint64_t disagreements = 0;
+  std::uint64_t false_force_closure = 0;  // said 1, exact 0
+  std::uint64_t missed_force_closure = 0;  // said 0, exact 1
+  std::uint64_t undecided = 0;             // '?' (interval): never a disagreement
+  // double builds only: disagreements already in the exact verdict of the
+  // input rounded to doubles (the rest are the arithmetic's)
+  std::uint64_t input_rounding = 0;
+  std::uint64_t exact_force_closure = 0;
+  FilterStats filter;           // filtered builds only
+  std::uint64_t shrunk = 0;     // disagreements a simpler grasp was found for
+
+  FamilyTally& operator+=(const FamilyTally& o);
+};
+
+struct CampaignState {
+  CampaignConfig config;
+  std::vector<FamilyTally> families;  // parallel to config.families
+  double seconds = 0;                 // work time over all runs (resumes add up)
+
+  // A fresh state: every cursor at the shard's lo.
+  static CampaignState start(const CampaignConfig& config);
+  bool complete() const;
+  FamilyTally total() const;
+};
+
+std::string format_state(const CampaignState& s);
+// Throws std::runtime_error naming `name` and what is wrong.
+CampaignState parse_state(const std::string& text, const std::string& name);
+
+}  // namespace fc
