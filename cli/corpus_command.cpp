@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/option_reader.hpp"
 #include "cli/option_values.hpp"
 #include "cli/progress.hpp"
 #include "corpus/degenerate_corpus.hpp"
@@ -265,57 +266,31 @@ int families_command(const Args& args) {
 int gen_command(const Args& args) {
   const char* me = "fcstudy corpus gen";
   std::vector<FamilySpec> families;
-  long long n = 1000;
-  std::uint64_t seed = 1;
+  long long n = 1000, seed = 1;
   bool expected = false;
   std::string output;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
+  OptionReader o(args, 1, me);
+  while (o.next({"--expected"}, {"--family", "--n", "--seed", "-o", "--output"})) {
+    std::string why;
+    if (o.help()) {
       std::fputs(kGenHelp, stdout);
       return kExitOk;
-    }
-    if (a == "--expected") {
+    } else if (o.is("--expected")) {
       expected = true;
-      continue;
-    }
-    if (a != "--family" && a != "--n" && a != "--seed" && a != "-o" && a != "--output") {
-      std::fprintf(stderr, "%s: unknown option '%s' (see --help)\n", me, a.c_str());
-      return kExitBadInput;
-    }
-    if (i + 1 >= args.size()) {
-      std::fprintf(stderr, "%s: %s needs a value (see --help)\n", me, a.c_str());
-      return kExitBadInput;
-    }
-    const std::string& v = args[++i];
-    long long x = 0;
-    if (a == "--family") {
-      std::string why;
-      const auto list = parse_family_list(v, &why);
-      if (!list) {
-        std::fprintf(stderr, "%s: %s\n", me, why.c_str());
-        return kExitBadInput;
-      }
+    } else if (o.is("--family")) {
+      const auto list = parse_family_list(o.value(), &why);
+      if (!list) return o.usage_error(why);
       families = *list;
-    } else if (a == "--n") {
-      if (!parse_count(v, 1, 100000000, n)) {
-        std::fprintf(stderr, "%s: bad value '%s' for --n: an integer from 1 to 100000000\n", me, v.c_str());
-        return kExitBadInput;
-      }
-    } else if (a == "--seed") {
-      if (!parse_count(v, 0, 0x7fffffffffffffffLL, x)) {
-        std::fprintf(stderr, "%s: bad value '%s' for --seed: a non-negative integer\n", me, v.c_str());
-        return kExitBadInput;
-      }
-      seed = static_cast<std::uint64_t>(x);
+    } else if (o.is("--n")) {
+      if (!parse_count(o.value(), 1, 100000000, n)) return o.bad_value("an integer from 1 to 100000000");
+    } else if (o.is("--seed")) {
+      if (!parse_count(o.value(), 0, 0x7fffffffffffffffLL, seed)) return o.bad_value("a non-negative integer");
     } else {
-      if (v.empty()) {
-        std::fprintf(stderr, "%s: empty file name for %s\n", me, a.c_str());
-        return kExitBadInput;
-      }
-      output = v;
+      if (o.value().empty()) return o.usage_error("empty file name for " + o.name());
+      output = o.value();
     }
   }
+  if (o.failed()) return kExitBadInput;
   if (families.empty()) {
     std::fprintf(stderr, "%s: --family F is required (see `fcstudy corpus families`)\n", me);
     return kExitBadInput;
@@ -331,7 +306,7 @@ int gen_command(const Args& args) {
     *out.out << "# fcstudy corpus gen: family " << f.name() << ", seed " << seed << ", grasps 0.." << n - 1
              << (expected ? ", expected verdict from hull-exact" : "") << '\n';
     for (long long i = 0; i < n; ++i) {
-      Grasp g = corpus_grasp(f, seed, static_cast<std::uint64_t>(i));
+      Grasp g = corpus_grasp(f, static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(i));
       if (reference) g.expected = reference->classify(g) == Verdict::ForceClosure;
       write_grasp_line(*out.out, g);
       if ((++done & 0xff) == 0) progress.update(done);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/option_reader.hpp"
 #include "cli/option_values.hpp"
 #include "cli/progress.hpp"
 #include "fuzz/campaign.hpp"
@@ -78,82 +79,63 @@ int campaign(const Args& args) {
   CampaignConfig c;
   std::string dir, checkpoint;
   bool have_kernel = false, have_precision = false, expect_none = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return kExitOk;
-    }
-    if (a == "--no-shrink") {
-      c.shrink_budget = 0;
-      continue;
-    }
-    if (a == "--expect-none") {
-      expect_none = true;
-      continue;
-    }
-    static const char* const with_value[] = {"--kernel", "--precision", "--family", "--n", "--seed",
-                                             "--threads", "--shard", "--checkpoint", "-o", "--output",
-                                             "--reference", "--shrink-budget", "--epsilon"};
-    bool known = false;
-    for (const char* o : with_value) known = known || a == o;
-    if (!known) {
-      std::fprintf(stderr, "%s: unknown option '%s' (see --help)\n", me, a.c_str());
-      return kExitBadInput;
-    }
-    if (i + 1 >= args.size()) {
-      std::fprintf(stderr, "%s: %s needs a value (see --help)\n", me, a.c_str());
-      return kExitBadInput;
-    }
-    const std::string& v = args[++i];
+  OptionReader o(args, 0, me);
+  while (o.next({"--no-shrink", "--expect-none"},
+                {"--kernel", "--precision", "--family", "--n", "--seed", "--threads", "--shard", "--checkpoint", "-o",
+                 "--output", "--reference", "--shrink-budget", "--epsilon"})) {
+    const std::string& v = o.value();
     std::string why;
     long long x = 0;
-    auto bad = [&](const std::string& what) {
-      std::fprintf(stderr, "%s: bad value '%s' for %s: %s\n", me, v.c_str(), a.c_str(), what.c_str());
-      return kExitBadInput;
-    };
-    if (a == "--kernel") {
+    if (o.help()) {
+      std::fputs(kHelp, stdout);
+      return kExitOk;
+    } else if (o.is("--no-shrink")) {
+      c.shrink_budget = 0;
+    } else if (o.is("--expect-none")) {
+      expect_none = true;
+    } else if (o.is("--kernel")) {
       c.kernel = v;
       have_kernel = true;
-    } else if (a == "--precision") {
+    } else if (o.is("--precision")) {
       const auto p = parse_precision(v, &why);
-      if (!p) return bad(why);
+      if (!p) return o.bad_value(why);
       c.precision = *p;
       have_precision = true;
-    } else if (a == "--family") {
+    } else if (o.is("--family")) {
       const auto f = parse_family_list(v, &why);
-      if (!f) return bad(why);
+      if (!f) return o.bad_value(why);
       c.families = *f;
-    } else if (a == "--n") {
-      if (!parse_count(v, 1, 1LL << 40, x)) return bad("an integer from 1 to 2^40");
+    } else if (o.is("--n")) {
+      if (!parse_count(v, 1, 1LL << 40, x)) return o.bad_value("an integer from 1 to 2^40");
       c.n = static_cast<std::uint64_t>(x);
-    } else if (a == "--seed") {
-      if (!parse_count(v, 0, 0x7fffffffffffffffLL, x)) return bad("a non-negative integer");
+    } else if (o.is("--seed")) {
+      if (!parse_count(v, 0, 0x7fffffffffffffffLL, x)) return o.bad_value("a non-negative integer");
       c.seed = static_cast<std::uint64_t>(x);
-    } else if (a == "--threads") {
-      if (!parse_count(v, 1, 1024, x)) return bad("an integer from 1 to 1024");
+    } else if (o.is("--threads")) {
+      if (!parse_count(v, 1, 1024, x)) return o.bad_value("an integer from 1 to 1024");
       c.threads = static_cast<int>(x);
-    } else if (a == "--shard") {
+    } else if (o.is("--shard")) {
       const auto s = parse_shard(v, &why);
-      if (!s) return bad(why);
+      if (!s) return o.bad_value(why);
       c.shard = *s;
-    } else if (a == "--checkpoint") {
-      if (v.empty()) return bad("a file name");
+    } else if (o.is("--checkpoint")) {
+      if (v.empty()) return o.bad_value("a file name");
       checkpoint = v;
-    } else if (a == "-o" || a == "--output") {
-      if (v.empty()) return bad("a directory name");
+    } else if (o.is("-o") || o.is("--output")) {
+      if (v.empty()) return o.bad_value("a directory name");
       dir = v;
-    } else if (a == "--reference") {
+    } else if (o.is("--reference")) {
       c.reference = v;
-    } else if (a == "--shrink-budget") {
-      if (!parse_count(v, 0, 1000000, x)) return bad("an integer from 0 to 1000000");
+    } else if (o.is("--shrink-budget")) {
+      if (!parse_count(v, 0, 1000000, x)) return o.bad_value("an integer from 0 to 1000000");
       c.shrink_budget = static_cast<int>(x);
     } else {  // --epsilon
       char* end = nullptr;
       c.options.zc_epsilon = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !(c.options.zc_epsilon > 0)) return bad("a positive number");
+      if (v.empty() || *end != '\0' || !(c.options.zc_epsilon > 0)) return o.bad_value("a positive number");
     }
   }
+  if (o.failed()) return kExitBadInput;
   if (!have_kernel || !have_precision || c.families.empty()) {
     std::fprintf(stderr, "%s: --kernel, --precision and --family are required (see --help)\n", me);
     return kExitBadInput;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/option_reader.hpp"
 #include "cli/option_values.hpp"
 #include "cli/progress.hpp"
 #include "fuzz/fuzz_report.hpp"
@@ -26,7 +27,7 @@ const char* const kHelp =
     "templated kernels, the cost of the filtered build over the double build on\n"
     "that family (prepared inputs, one thread).\n"
     "  --kernels     default: every kernel but hull-exact (see fcstudy kernels)\n"
-    "  --precisions  default: double,interval,filtered,exact (mpfr:BITS also works)\n"
+    "  --precisions  default: double,interval,filtered,exact (those four only)\n"
     "  --family      default: all\n"
     "  --no-timing   skip the filtered-vs-double timing\n"
     "  -o DIR        also write fuzz_report.md, .csv, .json and .svg there\n"
@@ -49,62 +50,48 @@ int fuzz_report_command(const Args& args) {
   const char* me = "fcstudy fuzz report";
   FuzzReportConfig c;
   std::string dir;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return kExitOk;
-    }
-    if (a == "--no-timing") {
-      c.time_filter = false;
-      continue;
-    }
-    if (a != "--kernels" && a != "--precisions" && a != "--family" && a != "--n" && a != "--seed" &&
-        a != "--threads" && a != "-o" && a != "--output") {
-      std::fprintf(stderr, "%s: unknown option '%s' (see --help)\n", me, a.c_str());
-      return kExitBadInput;
-    }
-    if (i + 1 >= args.size()) {
-      std::fprintf(stderr, "%s: %s needs a value (see --help)\n", me, a.c_str());
-      return kExitBadInput;
-    }
-    const std::string& v = args[++i];
+  OptionReader o(args, 1, me);
+  while (o.next({"--no-timing"}, {"--kernels", "--precisions", "--family", "--n", "--seed", "--threads", "-o", "--output"})) {
+    const std::string& v = o.value();
     std::string why;
     long long x = 0;
-    auto bad = [&](const std::string& what) {
-      std::fprintf(stderr, "%s: bad value '%s' for %s: %s\n", me, v.c_str(), a.c_str(), what.c_str());
-      return kExitBadInput;
-    };
-    if (a == "--kernels") {
+    if (o.help()) {
+      std::fputs(kHelp, stdout);
+      return kExitOk;
+    } else if (o.is("--no-timing")) {
+      c.time_filter = false;
+    } else if (o.is("--kernels")) {
       c.kernels = split(v);
       for (const std::string& k : c.kernels)
-        if (!find_kernel(k)) return bad("unknown kernel '" + k + "' (see fcstudy kernels)");
-    } else if (a == "--precisions") {
+        if (!find_kernel(k)) return o.bad_value("unknown kernel '" + k + "' (see fcstudy kernels)");
+    } else if (o.is("--precisions")) {
       c.precisions.clear();
       for (const std::string& p : split(v)) {
         const auto choice = parse_precision(p, &why);
-        if (!choice) return bad(why);
-        if (choice->kind == PrecisionChoice::Kind::Mpfr) return bad("the report takes double, interval, filtered, exact");
+        if (!choice) return o.bad_value(why);
+        if (choice->kind == PrecisionChoice::Kind::Mpfr)
+          return o.bad_value("the report takes double, interval, filtered, exact");
         c.precisions.push_back(choice->kind);
       }
-    } else if (a == "--family") {
+    } else if (o.is("--family")) {
       const auto f = parse_family_list(v, &why);
-      if (!f) return bad(why);
+      if (!f) return o.bad_value(why);
       c.families = *f;
-    } else if (a == "--n") {
-      if (!parse_count(v, 1, 10000000, x)) return bad("an integer from 1 to 10000000");
+    } else if (o.is("--n")) {
+      if (!parse_count(v, 1, 10000000, x)) return o.bad_value("an integer from 1 to 10000000");
       c.n = static_cast<std::uint64_t>(x);
-    } else if (a == "--seed") {
-      if (!parse_count(v, 0, 0x7fffffffffffffffLL, x)) return bad("a non-negative integer");
+    } else if (o.is("--seed")) {
+      if (!parse_count(v, 0, 0x7fffffffffffffffLL, x)) return o.bad_value("a non-negative integer");
       c.seed = static_cast<std::uint64_t>(x);
-    } else if (a == "--threads") {
-      if (!parse_count(v, 1, 1024, x)) return bad("an integer from 1 to 1024");
+    } else if (o.is("--threads")) {
+      if (!parse_count(v, 1, 1024, x)) return o.bad_value("an integer from 1 to 1024");
       c.threads = static_cast<int>(x);
     } else {
-      if (v.empty()) return bad("a directory name");
+      if (v.empty()) return o.bad_value("a directory name");
       dir = v;
     }
   }
+  if (o.failed()) return kExitBadInput;
   std::unique_ptr<Progress> bar;
   FuzzReport r;
   try {

@@ -32,7 +32,7 @@ GraspFamily generator_family(CorpusFamily f) {
     case CorpusFamily::Infinity: return GraspFamily::AtInfinity;
     case CorpusFamily::Collinear: return GraspFamily::SharedLine;
     case CorpusFamily::Copunctual: return GraspFamily::Repeated;
-    case CorpusFamily::Boundary: return GraspFamily::Concurrent;
+    case CorpusFamily::Boundary: return GraspFamily::OnBoundary;
     default: return GraspFamily::Generic;
   }
 }
@@ -102,7 +102,7 @@ const std::vector<FamilyInfo>& corpus_families() {
        "contacts on one line with equal normals, parallel faces: collinear dual points (Fig. 8)"},
       {CorpusFamily::Copunctual, "copunctual", "a contact repeated: identical dual points"},
       {CorpusFamily::Boundary, "boundary",
-       "concurrent lines of action of one edge per contact: three dependent wrenches (a dual point on a hull edge)"},
+       "exactly on the force-closure boundary: one edge per contact through one point, the others turning alike"},
       {CorpusFamily::Near, "near",
        "an exact degeneracy with one coordinate moved by one ulp or by 2^-k (near:K fixes k)"},
       {CorpusFamily::Scaled, "scaled",

@@ -9,9 +9,12 @@
 //   collinear   contacts on one line with equal normals, parallel faces:
 //               three or more collinear dual points (paper Fig. 8)
 //   copunctual  a contact repeated: identical dual points
-//   boundary    one edge per contact with concurrent lines of action: the
-//               three wrenches are linearly dependent, the origin lies in the
-//               plane of a candidate hull face (a dual point on a hull edge)
+//   boundary    exactly on the force-closure boundary: one edge per contact
+//               with its line of action through one point (three dependent
+//               wrenches, a dual point on a hull edge), their directions
+//               positively spanning, every other edge turning the same way
+//               about that point; never force closure, force closure as soon
+//               as the friction grows
 //   near        one of the four above with one number moved by one ulp, or
 //               by the relative amount 2^-k (near:K fixes k for every grasp);
 //               near:K starts from grasps whose numbers are all dyadic with a

@@ -11,6 +11,11 @@
 //                (co-punctual wrenches, identical dual points);
 //   Concurrent   lines of action of one edge per contact through one point
 //                (the force-closure boundary);
+//   OnBoundary   exactly on the force-closure boundary: one edge per contact
+//                with its line of action through one point X, the three
+//                directions positively spanning the plane, every other edge
+//                turning the same way about X (not force closure; force
+//                closure for any larger friction);
 //   AtInfinity   lines of action of one to three wrenches through the
 //                coordinate origin, sometimes a contact at the origin itself:
 //                wrenches of exactly zero torque, dual points at infinity.
@@ -33,7 +38,7 @@
 
 namespace fc {
 
-enum class GraspFamily { Generic, SharedLine, ZeroTorque, Repeated, Concurrent, AtInfinity };
+enum class GraspFamily { Generic, SharedLine, ZeroTorque, Repeated, Concurrent, AtInfinity, OnBoundary };
 
 class GraspGenerator {
  public:
@@ -48,6 +53,7 @@ class GraspGenerator {
       case GraspFamily::Repeated: return repeated();
       case GraspFamily::Concurrent: return concurrent();
       case GraspFamily::AtInfinity: return at_infinity();
+      case GraspFamily::OnBoundary: return on_boundary();
     }
     return generic();
   }
@@ -223,6 +229,35 @@ class GraspGenerator {
       c.y = t * dy;
     }
     return g;
+  }
+
+  // The wrenches with no torque about X form a plane through the origin that
+  // holds the three planted edges' wrenches, whose forces positively span
+  // the plane: the origin is in the relative interior of their triangle.
+  // Every other edge has torque of one sign about X, so that plane supports
+  // the hull of all six: the origin is on its boundary.
+  Grasp on_boundary() {
+    const mpq_class xx = small_rational(), xy = small_rational();
+    const mpq_class m = mu();
+    const int turn = integer(0, 1) ? 1 : -1;  // the planted edge is the right (1) or the left (-1) one
+    mpq_class dx[3], dy[3];
+    do {
+      normal(dx[0], dy[0]);
+      normal(dx[1], dy[1]);
+    } while (sgn(mpq_class(dx[0] * dy[1] - dy[0] * dx[1])) == 0);
+    auto small_positive = [&] { return ratio(integer(1, 4), binary_inputs_ ? 1 << integer(0, 1) : integer(1, 3)); };
+    const mpq_class a = small_positive(), b = small_positive();
+    dx[2] = -(a * dx[0] + b * dx[1]);  // d0, d1, d2 positively span the plane
+    dy[2] = -(a * dy[0] + b * dy[1]);
+    Grasp g;
+    for (int i = 0; i < 3; ++i) {
+      const mpq_class t = small_positive();
+      // n = d + turn mu rot90(d) makes n - turn mu rot90(n) = (1 + mu^2) d: the
+      // planted edge; the other edge lies 2 atan(mu) beyond it, on the same side for all.
+      g.contacts[i] = Contact::with_normal(xx - t * dx[i], xy - t * dy[i], dx[i] - turn * m * dy[i],
+                                           dy[i] + turn * m * dx[i], m);
+    }
+    return shuffled(g);
   }
 
   std::mt19937_64 rng_;

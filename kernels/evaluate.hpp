@@ -107,9 +107,9 @@ inline bool semi_static_range_ok(const ConeGrasp<SemiStaticDouble>& g) {
 // unit size (the scaled corpus family: 2^+-700) can still be decided by the
 // filter. Scales positions by a common 2^a and each edge by its own 2^b to
 // bring the largest of each group into [1, 2), in place; false, leaving g
-// unchanged, if some number is not finite, subnormal, or a nonzero input
-// that rounded to zero (there scaling would hide a rounding the bound
-// does not cover).
+// unchanged, if some number is not finite, subnormal, a nonzero input that
+// rounded to zero, or would underflow when scaled (there scaling would hide
+// a rounding the bound does not cover).
 inline bool rescale_to_unit_size(ConeGrasp<SemiStaticDouble>& g) {
   for (const auto& c : g.c)
     for (const SemiStaticDouble* v : {&c.x, &c.y, &c.lx, &c.ly, &c.rx, &c.ry}) {
@@ -117,13 +117,19 @@ inline bool rescale_to_unit_size(ConeGrasp<SemiStaticDouble>& g) {
       if (!(m == 0.0 || std::isnormal(m)) || !std::isfinite(v->value())) return false;
     }
   auto exponent_of = [](double a, double b) { return std::max(a, b) == 0.0 ? 0 : std::ilogb(std::max(a, b)); };
-  auto scale = [](SemiStaticDouble& v, int k) {
-    v = SemiStaticDouble(std::ldexp(v.value(), k), std::ldexp(v.magnitude(), k));
+  // A number far below the largest of its group would underflow, perhaps to
+  // an exact-looking zero: then the scaling is refused.
+  bool exact = true;
+  auto scale = [&exact](SemiStaticDouble& v, int k) {
+    const double m = std::ldexp(v.magnitude(), k);
+    exact = exact && (v.magnitude() == 0.0 || std::isnormal(m));
+    v = SemiStaticDouble(std::ldexp(v.value(), k), m);
   };
+  ConeGrasp<SemiStaticDouble> unit = g;
   double positions = 0;
-  for (const auto& c : g.c) positions = std::max({positions, c.x.magnitude(), c.y.magnitude()});
+  for (const auto& c : unit.c) positions = std::max({positions, c.x.magnitude(), c.y.magnitude()});
   const int a = -exponent_of(positions, 0);
-  for (auto& c : g.c) {
+  for (auto& c : unit.c) {
     scale(c.x, a);
     scale(c.y, a);
     const int left = -exponent_of(c.lx.magnitude(), c.ly.magnitude());
@@ -133,6 +139,8 @@ inline bool rescale_to_unit_size(ConeGrasp<SemiStaticDouble>& g) {
     scale(c.rx, right);
     scale(c.ry, right);
   }
+  if (!exact) return false;
+  g = unit;
   return true;
 }
 

@@ -163,6 +163,19 @@ run fuzz --kernel ns --precision double --family scaled --n 300 --expect-none --
 check "fuzz --expect-none fails on a disagreement" test "$status" -eq 1
 run fuzz --kernel ns-hom --precision filtered --family scaled --n 300 --expect-none --no-shrink -o "$tmp/fz-filtered"
 check "fuzz --expect-none passes for filtered" test "$status" -eq 0
+# Killed (SIGKILL) part way and run again: the files of one uninterrupted run.
+kill_args=(fuzz --kernel ns --precision double --family copunctual,scaled --n 4000 --seed 8 --threads 1)
+"$bin" "${kill_args[@]}" -o "$tmp/killed" >/dev/null 2>&1 &
+pid=$!
+sleep 0.7
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+run "${kill_args[@]}" -o "$tmp/killed"
+check "fuzz resumed after SIGKILL" test "$status" -eq 0
+run "${kill_args[@]}" -o "$tmp/unkilled"
+for f in checkpoint disagreements.grasps shrunk.grasps; do
+  check "fuzz after SIGKILL: same $f" cmp -s <(grep -v seconds "$tmp/killed/$f") <(grep -v seconds "$tmp/unkilled/$f")
+done
 for i in 0 1; do
   run fuzz --kernel ns --precision double --family copunctual,scaled --n 400 --seed 5 --shard $i/2 -o "$tmp/sh$i"
 done

@@ -14,6 +14,7 @@
 #include "kernels/bm/bm.hpp"
 #include "kernels/evaluate.hpp"
 #include "kernels/hull_exact.hpp"
+#include "family_grasps.hpp"
 #include "test_support.hpp"
 
 using fc::Grasp;
@@ -232,15 +233,11 @@ void check_builds(const Grasp& g, bool reference, Tally& t, bool strict_mpfr) {
 }
 
 Tally run_family(fc::GraspFamily family, const char* name, int count, std::uint64_t default_seed) {
-  const auto seed = fc::test::seed(default_seed);
-  INFO("family " << name << ", seed " << seed << " (override with FC_TEST_SEED)");
-  fc::GraspGenerator gen(seed);
   Tally t;
-  for (int i = 0; i < count; ++i) {
-    const Grasp g = gen.next(family);
-    INFO("grasp " << i);
+  fc::test::for_each_family_grasp(family, name, count, default_seed, [&](const Grasp& g) {
     check_builds(g, fc::hull_exact_force_closure(g), t, family == fc::GraspFamily::Generic);
-  }
+  });
+  INFO("family " << name);  // the per-grasp loop's INFO has ended here
   CHECK(t.force_closure > count / 50);  // both verdicts occur
   CHECK(t.force_closure < count - count / 50);
   return t;

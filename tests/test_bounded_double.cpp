@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "predicates/number_types.hpp"
+#include "random_rational.hpp"
 #include "test_support.hpp"
 
 using fc::BoundedDouble;
@@ -30,11 +31,7 @@ TEST_CASE("BoundedDouble encloses exact results of random polynomial programs", 
     std::vector<BoundedDouble> bd;
     const int scale = static_cast<int>(rng() % 1200) - 600;  // into underflow and overflow
     for (int i = 0; i < 6; ++i) {
-      Rational q(static_cast<long>(rng() % 2000001) - 1000000, static_cast<long>(rng() % 999 + 1));
-      q.canonicalize();
-      if (scale >= 0) mpz_mul_2exp(q.get_num_mpz_t(), q.get_num_mpz_t(), scale);
-      else mpz_mul_2exp(q.get_den_mpz_t(), q.get_den_mpz_t(), -scale);
-      q.canonicalize();
+      const Rational q = fc::test::random_scaled_rational(rng, scale);
       ex.push_back(q);
       bd.push_back(fc::from_rational<BoundedDouble>(q));
       REQUIRE(encloses(bd.back(), q));

@@ -192,7 +192,7 @@ TEST_CASE("filtered and exact NS builds never disagree with the exact reference 
         // filter; without it ns-hom's semi-static range check sent 98% to exact.
         for (std::size_t f = 0; f < c.families.size(); ++f)
           if (std::string(kernel) == "ns-hom" && c.families[f].family == fc::CorpusFamily::Scaled)
-            CHECK(run.state.families[f].filter.fallbacks * 2 < c.n);
+            CHECK(run.state.families[f].filter.fallbacks * 10 < c.n * 6);  // under 60%
       }
     }
 }

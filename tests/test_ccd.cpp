@@ -23,6 +23,8 @@
 #include "kernels/evaluate.hpp"
 #include "kernels/gjk/gjk.hpp"
 #include "kernels/hull_exact.hpp"
+#include "family_grasps.hpp"
+#include "hand_built_grasps.hpp"
 #include "test_support.hpp"
 
 using fc::CcdMethod;
@@ -31,65 +33,18 @@ using fc::Grasp;
 
 namespace {
 
-mpq_class q(const char* text) {
-  mpq_class r(text, 10);
-  r.canonicalize();
-  return r;
-}
-
-Contact normal(const char* x, const char* y, const char* nx, const char* ny, const char* mu) {
-  return Contact::with_normal(q(x), q(y), q(nx), q(ny), q(mu));
-}
-
-Contact cone(const char* x, const char* y, const char* lx, const char* ly, const char* rx, const char* ry) {
-  return Contact::with_cone(q(x), q(y), q(lx), q(ly), q(rx), q(ry));
-}
-
-Grasp grasp(Contact a, Contact b, Contact c) {
-  Grasp g;
-  g.contacts = {std::move(a), std::move(b), std::move(c)};
-  return g;
-}
-
 bool ccd(const Grasp& g, CcdMethod m) { return fc::ccd_force_closure(fc::to_cone_grasp<double>(g), m); }
 
 // "Origin in the closed hull", exactly: exact GJK, which tests/test_gjk.cpp
 // holds to an independent Caratheodory oracle. It shares nothing with libccd.
 bool origin_in_closed_hull(const Grasp& g) { return fc::GjkKernel{}(fc::to_cone_grasp<mpq_class>(g)); }
 
-// Derivations of these grasps are in tests/test_gjk.cpp (and test_zc.cpp).
-Grasp circle_120_mu1() {
-  return grasp(normal("100", "0", "-100", "0", "1"), normal("-660/13", "1120/13", "660/13", "-1120/13", "1"),
-               normal("-660/13", "-1120/13", "660/13", "1120/13", "1"));
-}
-Grasp push_right_spread() {
-  return grasp(normal("0", "0", "2", "1", "1/5"), normal("0", "3", "2", "-1", "1/5"),
-               normal("2", "-1", "1", "0", "1/5"));
-}
-Grasp facet_boundary() {
-  return grasp(cone("0", "0", "0", "1", "1", "0"), cone("1", "1", "-1", "-1", "-1", "0"),
-               cone("0", "2", "-1", "-1", "-1", "0"));
-}
-Grasp edge_boundary() {
-  return grasp(cone("0", "0", "1", "1", "1", "0"), cone("2", "0", "-1", "0", "-1", "1"),
-               cone("1", "0", "-1", "1", "0", "1"));
-}
-Grasp copunctual_flat() {
-  return grasp(normal("1", "2", "1", "0", "1/2"), normal("1", "2", "-1", "1", "1/2"),
-               normal("1", "2", "-1", "-1", "1/2"));
-}
-
 // One contact three times (GraspFamily::Repeated, seed 103, grasp 34): the
 // six wrenches are two, each three times, so the hull is a segment, and
 // libccd 2.1's MPR never leaves its loops on it without our cap.
 Grasp triple_contact() {
-  const Contact c = normal("-1", "-5", "-1", "-3", "7/3");
-  return grasp(c, c, c);
-}
-
-bool all_contacts_at_one_point(const Grasp& g) {
-  const auto& c = g.contacts;
-  return c[0].x == c[1].x && c[0].y == c[1].y && c[0].x == c[2].x && c[0].y == c[2].y;
+  const Contact c = fc::test::normal("-1", "-5", "-1", "-3", "7/3");
+  return fc::test::grasp(c, c, c);
 }
 
 }  // namespace
@@ -102,16 +57,17 @@ TEST_CASE("libccd is the double build", "[ccd]") {
 }
 
 TEST_CASE("ccd: clear force closure and clear non-force closure, GJK and MPR", "[ccd]") {
-  REQUIRE(fc::hull_exact_force_closure(circle_120_mu1()));
-  REQUIRE_FALSE(fc::hull_exact_force_closure(push_right_spread()));
+  REQUIRE(fc::hull_exact_force_closure(fc::test::circle_120("1")));
+  REQUIRE_FALSE(fc::hull_exact_force_closure(fc::test::push_right_spread()));
   for (CcdMethod m : {CcdMethod::Gjk, CcdMethod::Mpr}) {
     INFO((m == CcdMethod::Gjk ? "GJK" : "MPR"));
-    CHECK(ccd(circle_120_mu1(), m));
-    CHECK_FALSE(ccd(push_right_spread(), m));
+    CHECK(ccd(fc::test::circle_120("1"), m));
+    CHECK_FALSE(ccd(fc::test::push_right_spread(), m));
   }
-  CHECK(fc::ccd_force_closure(fc::to_cone_grasp<double>(circle_120_mu1())));  // the default: GJK
-  CHECK(fc::evaluate<fc::precision::Double>(fc::CcdGjkKernel{}, circle_120_mu1()) == fc::Verdict::ForceClosure);
-  CHECK(fc::evaluate<fc::precision::Double>(fc::CcdMprKernel{}, push_right_spread()) ==
+  CHECK(fc::ccd_force_closure(fc::to_cone_grasp<double>(fc::test::circle_120("1"))));  // the default: GJK
+  CHECK(fc::evaluate<fc::precision::Double>(fc::CcdGjkKernel{}, fc::test::circle_120("1")) ==
+        fc::Verdict::ForceClosure);
+  CHECK(fc::evaluate<fc::precision::Double>(fc::CcdMprKernel{}, fc::test::push_right_spread()) ==
         fc::Verdict::NotForceClosure);
 }
 
@@ -123,18 +79,13 @@ TEST_CASE("ccd agrees with hull-exact on generic grasps", "[ccd][differential]")
   const auto seed = fc::test::seed(1);
   INFO("seed " << seed << " (override with FC_TEST_SEED)");
   long gjk = 0, mpr = 0;
-  for (const Grasp& g : fc::circle_grasps(20000, seed, mpq_class(100), mpq_class(1120, 6351))) {
+  auto tally = [&](const Grasp& g) {
     const bool truth = fc::hull_exact_force_closure(g);
     gjk += ccd(g, CcdMethod::Gjk) != truth;
     mpr += ccd(g, CcdMethod::Mpr) != truth;
-  }
-  fc::GraspGenerator gen(seed);
-  for (int i = 0; i < 5000; ++i) {
-    const Grasp g = gen.next(fc::GraspFamily::Generic);
-    const bool truth = fc::hull_exact_force_closure(g);
-    gjk += ccd(g, CcdMethod::Gjk) != truth;
-    mpr += ccd(g, CcdMethod::Mpr) != truth;
-  }
+  };
+  for (const Grasp& g : fc::circle_grasps(20000, seed, mpq_class(100), mpq_class(1120, 6351))) tally(g);
+  for (const Grasp& g : fc::test::family_grasps(fc::GraspFamily::Generic, 5000, seed)) tally(g);
   CHECK(gjk == 0);
   CHECK(mpr == 0);
 }
@@ -149,9 +100,9 @@ TEST_CASE("ccd calls exact boundary grasps FC (touching counts as intersecting)"
   const struct {
     const char* name;
     Grasp g;
-  } cases[] = {{"origin on a facet", facet_boundary()},
-               {"origin on an edge", edge_boundary()},
-               {"flat hull through the origin", copunctual_flat()}};
+  } cases[] = {{"origin on a facet", fc::test::facet_boundary()},
+               {"origin on an edge", fc::test::edge_boundary()},
+               {"flat hull through the origin", fc::test::copunctual_flat()}};
   for (const auto& c : cases) {
     INFO(c.name);
     REQUIRE_FALSE(fc::hull_exact_force_closure(c.g));
@@ -181,12 +132,7 @@ TEST_CASE("ccd on the degenerate families: where it differs from hull-exact", "[
                   {fc::GraspFamily::Concurrent, "concurrent", 104}};
   long grasps = 0, boundary_total = 0, gjk_on_boundary = 0, mpr_flat = 0, gjk_false_not = 0, mpr_false_not = 0;
   for (const auto& f : families) {
-    const auto seed = fc::test::seed(f.seed);
-    INFO("family " << f.name << ", seed " << seed << " (override with FC_TEST_SEED)");
-    fc::GraspGenerator gen(seed);
-    for (int i = 0; i < 1500; ++i) {
-      const Grasp g = gen.next(f.family);
-      INFO("grasp " << i);
+    fc::test::for_each_family_grasp(f.family, f.name, 1500, f.seed, [&](const Grasp& g) {
       ++grasps;
       const bool truth = fc::hull_exact_force_closure(g);
       const bool boundary = !truth && origin_in_closed_hull(g);
@@ -199,10 +145,10 @@ TEST_CASE("ccd on the degenerate families: where it differs from hull-exact", "[
         ++gjk_on_boundary;
       }
       if (mpr && !truth && !boundary) {
-        REQUIRE(all_contacts_at_one_point(g));
+        REQUIRE(fc::test::co_punctual(g));
         ++mpr_flat;
       }
-    }
+    });
   }
   INFO(boundary_total << " boundary grasps of " << grasps << "; GJK called " << gjk_on_boundary
                       << " of them FC; MPR " << mpr_flat << " false FC on flat hulls; false NOT FC: GJK "

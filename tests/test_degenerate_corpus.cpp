@@ -208,3 +208,17 @@ TEST_CASE("family names parse and bad ones are refused with a reason", "[corpus]
   CHECK_FALSE(fc::parse_family_list("infinity,infinity", &why));
   CHECK_FALSE(fc::parse_family_list("infinity,", &why));
 }
+
+TEST_CASE("boundary grasps are exactly on the force-closure boundary", "[corpus][families]") {
+  // By construction (corpus/grasp_families.hpp, on_boundary): not force
+  // closure, and force closure once every cone is widened a little.
+  int checked = 0;
+  for (const Grasp& g : family("boundary")) {
+    if (++checked > 400) break;
+    INFO(checked);
+    REQUIRE_FALSE(fc::hull_exact_force_closure(g));
+    Grasp wider = g;
+    for (fc::Contact& c : wider.contacts) c.mu *= mpq_class(1025, 1024);
+    REQUIRE(fc::hull_exact_force_closure(wider));
+  }
+}

@@ -23,6 +23,8 @@
 #include "kernels/gjk/gjk.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/wrenches.hpp"
+#include "family_grasps.hpp"
+#include "hand_built_grasps.hpp"
 #include "test_support.hpp"
 
 using fc::Contact;
@@ -33,26 +35,6 @@ using fc::Verdict;
 namespace precision = fc::precision;
 
 namespace {
-
-mpq_class q(const char* text) {
-  mpq_class r(text, 10);
-  r.canonicalize();
-  return r;
-}
-
-Contact normal(const char* x, const char* y, const char* nx, const char* ny, const char* mu) {
-  return Contact::with_normal(q(x), q(y), q(nx), q(ny), q(mu));
-}
-
-Contact cone(const char* x, const char* y, const char* lx, const char* ly, const char* rx, const char* ry) {
-  return Contact::with_cone(q(x), q(y), q(lx), q(ly), q(rx), q(ry));
-}
-
-Grasp grasp(Contact a, Contact b, Contact c) {
-  Grasp g;
-  g.contacts = {std::move(a), std::move(b), std::move(c)};
-  return g;
-}
 
 // --- The independent oracle: is the origin in the closed hull? ------------
 // By Caratheodory it is iff it lies in the hull of an affinely independent
@@ -95,59 +77,7 @@ bool origin_in_closed_hull(const Grasp& g) {
   return false;
 }
 
-// --- Hand-built grasps ------------------------------------------------------
-
-// Three contacts on the circle of radius 100 at 0, 120.5 and 239.5 degrees,
-// inward normals, mu = 1: force closure with a wide margin (derivation in
-// tests/test_hull_exact.cpp, circle_120).
-Grasp circle_120_mu1() {
-  return grasp(normal("100", "0", "-100", "0", "1"), normal("-660/13", "1120/13", "660/13", "-1120/13", "1"),
-               normal("-660/13", "-1120/13", "660/13", "1120/13", "1"));
-}
-
-// Every normal is (1, 0) and mu = 1/2: every edge has fx = 1 > 0, so the plane
-// fx = 0 separates the origin strictly from all six wrenches: NOT FC, and
-// far from the boundary.
-Grasp all_push_right() {
-  return grasp(normal("0", "0", "1", "0", "1/2"), normal("0", "3", "1", "0", "1/2"),
-               normal("2", "-1", "1", "0", "1/2"));
-}
-
-// Origin on a facet. Contact 0 at (0,0) with edges (0,1), (1,0) and contact
-// 1 at (1,1) with edge (-1,-1) give three wrenches of zero torque:
-// (0,1,0), (1,0,0), (-1,-1,0), whose centroid is the origin. The other three
-// wrenches have positive torque: contact 1's edge (-1,0) at (1,1) has
-// tau = 1*0 - 1*(-1) = 1, contact 2 at (0,2) has tau = 0 - 2*(-1) = 2 for
-// both its edges (-1,-1) and (-1,0). So tau >= 0 on the hull, the plane
-// tau = 0 supports it, and the origin is in the relative interior of that
-// facet: on the boundary, NOT FC.
-Grasp facet_boundary() {
-  return grasp(cone("0", "0", "0", "1", "1", "0"), cone("1", "1", "-1", "-1", "-1", "0"),
-               cone("0", "2", "-1", "-1", "-1", "0"));
-}
-
-// Origin on an edge. With every contact on the x axis, tau = x*fy. The
-// wrenches are (1,1,0), (1,0,0) at (0,0); (-1,0,0), (-1,1,2) at (2,0);
-// (-1,1,1), (0,1,1) at (1,0). All have fy >= 0 and tau >= 0, so the hull lies
-// in the wedge fy >= 0, tau >= 0, and it holds the origin as the midpoint of
-// (1,0,0) and (-1,0,0), which lie on the wedge's edge: NOT FC.
-Grasp edge_boundary() {
-  return grasp(cone("0", "0", "1", "1", "1", "0"), cone("2", "0", "-1", "0", "-1", "1"),
-               cone("1", "0", "-1", "1", "0", "1"));
-}
-
-// A hull of lower dimension (paper Sec. 4.2: degenerate hulls). All three
-// contacts at (1,2): every wrench is (f, p x f) with the same p, a linear
-// image of the force, so the six wrenches lie in one plane through the
-// origin. The normals (1,0), (-1,1), (-1,-1) already positively span the
-// plane (1*(1,0) + (-1,1)/2 + (-1,-1)/2 = 0), so the origin is in the relative
-// interior of a flat hull: NOT FC.
-Grasp copunctual_flat() {
-  return grasp(normal("1", "2", "1", "0", "1/2"), normal("1", "2", "-1", "1", "1/2"),
-               normal("1", "2", "-1", "-1", "1/2"));
-}
-
-// The same grasp with unit-length inward normals: forces ~1, torques ~r*mu
+// Circle grasps with unit-length inward normals: forces ~1, torques ~r*mu
 // (the paper's setting, "diameter of several hundred units, unit normals").
 std::vector<Grasp> unit_normal_circle_grasps(std::size_t n, std::uint64_t seed, const mpq_class& r) {
   std::vector<Grasp> out = fc::circle_grasps(n, seed, r, mpq_class(1120, 6351));
@@ -168,8 +98,8 @@ Verdict run_double(const Kernel& k, const Grasp& g) {
 
 TEST_CASE("GJK: clear force closure and clear non-force closure in every build", "[gjk]") {
   const GjkKernel k;
-  const Grasp fc_grasp = circle_120_mu1();
-  const Grasp not_fc = all_push_right();
+  const Grasp fc_grasp = fc::test::circle_120("1");
+  const Grasp not_fc = fc::test::all_push_right();
   REQUIRE(fc::hull_exact_force_closure(fc_grasp));
   REQUIRE_FALSE(fc::hull_exact_force_closure(not_fc));
 
@@ -200,12 +130,13 @@ TEST_CASE("GJK cannot tell boundary from interior: exact boundary grasps come ou
   const struct {
     const char* name;
     Grasp g;
-  } cases[] = {{"origin on a facet", facet_boundary()},
-               {"origin on an edge", edge_boundary()},
-               {"flat hull through the origin (co-punctual contacts)", copunctual_flat()}};
+  } cases[] = {{"origin on a facet", fc::test::facet_boundary()},
+               {"origin on an edge", fc::test::edge_boundary()},
+               {"flat hull through the origin (co-punctual contacts)", fc::test::copunctual_flat()}};
   for (const auto& c : cases) {
     INFO(c.name);
-    // The construction (comments above) is what hull-exact and the oracle say.
+    // The construction (tests/hand_built_grasps.hpp) is what hull-exact and
+    // the oracle say.
     REQUIRE_FALSE(fc::hull_exact_force_closure(c.g));
     REQUIRE(origin_in_closed_hull(c.g));
     // GJK's strict early-out never separates a boundary origin: it runs until
@@ -231,13 +162,8 @@ struct FamilyTally {
 
 void exact_gjk_is_closed_hull(fc::GraspFamily family, const char* name, int count, std::uint64_t default_seed,
                               FamilyTally& t) {
-  const auto seed = fc::test::seed(default_seed);
-  INFO("family " << name << ", seed " << seed << " (override with FC_TEST_SEED)");
-  fc::GraspGenerator gen(seed);
   const GjkKernel k;
-  for (int i = 0; i < count; ++i) {
-    const Grasp g = gen.next(family);
-    INFO("grasp " << i);
+  fc::test::for_each_family_grasp(family, name, count, default_seed, [&](const Grasp& g) {
     const bool interior = fc::hull_exact_force_closure(g);
     const bool closed = origin_in_closed_hull(g);
     REQUIRE((!interior || closed));  // the oracles agree with each other
@@ -256,7 +182,7 @@ void exact_gjk_is_closed_hull(fc::GraspFamily family, const char* name, int coun
       ++t.interval_undecided;
     else
       REQUIRE(iv == fc::verdict(closed));
-  }
+  });
 }
 
 }  // namespace
@@ -299,12 +225,9 @@ TEST_CASE("double GJK agrees with hull-exact on generic grasps", "[gjk][differen
   // grasps (radius 100, seed 1) nor on 20,000 generic-family grasps (seed 100).
   const auto seed = fc::test::seed(21);
   INFO("seed " << seed << " (override with FC_TEST_SEED)");
-  fc::GraspGenerator gen(seed);
   long disagreements = 0;
-  for (int i = 0; i < 4000; ++i) {
-    const Grasp g = gen.next(fc::GraspFamily::Generic);
+  for (const Grasp& g : fc::test::family_grasps(fc::GraspFamily::Generic, 4000, seed))
     disagreements += run_double(k, g) != fc::verdict(fc::hull_exact_force_closure(g));
-  }
   for (const Grasp& g : fc::circle_grasps(10000, seed, mpq_class(100), mpq_class(1120, 6351)))
     disagreements += run_double(k, g) != fc::verdict(fc::hull_exact_force_closure(g));
   CHECK(disagreements == 0);
@@ -351,7 +274,7 @@ TEST_CASE("GJK's verdict does not depend on the order of the contacts (exact)", 
 TEST_CASE("GJK at its iteration cap: NOT FC in rounded builds, undecided in certified ones", "[gjk]") {
   // The FC grasp needs more than one iteration (it ends on a full simplex),
   // so a cap of one stops it early.
-  const Grasp g = circle_120_mu1();
+  const Grasp g = fc::test::circle_120("1");
   GjkKernel capped;
   capped.options.max_iterations = 1;
   const fc::GjkOutcome o = fc::gjk_intersect(fc::to_cone_grasp<double>(g), capped.options);

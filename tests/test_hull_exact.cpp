@@ -23,36 +23,21 @@
 #include "kernels/cone_grasp.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/wrenches.hpp"
+#include "hand_built_grasps.hpp"
 #include "test_support.hpp"
 
 using fc::Contact;
 using fc::Grasp;
 using fc::hull_exact_force_closure;
+using fc::test::cone;
+using fc::test::grasp;
+using fc::test::normal;
+using fc::test::q;
 using W = fc::Wrench<mpq_class>;
 
 namespace {
 
 std::uint64_t test_seed() { return fc::test::seed(0x5eed0f4a11c0ffeeULL); }
-
-mpq_class q(const char* text) {
-  mpq_class r(text, 10);
-  r.canonicalize();
-  return r;
-}
-
-Contact normal(const char* x, const char* y, const char* nx, const char* ny, const char* mu) {
-  return Contact::with_normal(q(x), q(y), q(nx), q(ny), q(mu));
-}
-
-Contact cone(const char* x, const char* y, const char* lx, const char* ly, const char* rx, const char* ry) {
-  return Contact::with_cone(q(x), q(y), q(lx), q(ly), q(rx), q(ry));
-}
-
-Grasp grasp(Contact a, Contact b, Contact c) {
-  Grasp g;
-  g.contacts = {std::move(a), std::move(b), std::move(c)};
-  return g;
-}
 
 std::array<W, 6> wrenches(const Grasp& g) {
   return fc::primitive_wrenches(fc::to_cone_grasp<mpq_class>(g));
@@ -139,32 +124,13 @@ mpq_class pow2(int e) {
 }
 
 // ---- the hand-built grasps -------------------------------------------------
+// Those other kernel tests use too (circle_120, antipodal_plus_third,
+// all_torques_positive, fig8_flat_face) are in tests/hand_built_grasps.hpp,
+// with their derivations; these are hull_exact's own.
 
-// Three contacts on the circle of radius 100 at about 0, 120 and 240 degrees
-// (exact rational points: 33^2 + 56^2 = 65^2, so (-660/13, +-1120/13) is on
-// the circle, at 120.5 and 239.5 degrees), inward normals n_i = -p_i.
-//
-// Verdict: force closure for EVERY mu > 0. Torques about the centre: p_i x
-// n_i = 0, and p_i x rot90(n_i) = -p_i x rot90(p_i) = -|p_i|^2, so the edge
-// n_i - mu rot90(n_i) has torque +mu 10^4 and n_i + mu rot90(n_i) has -mu 10^4.
-// With lambda = (1320, 1300, 1300) > 0, sum lambda_i n_i = 0 (first
-// coordinate -132000 + 2 * 1300 * 660/13 = 0), hence also sum lambda_i
-// rot90(n_i) = 0. So sum lambda_i (right edge)_i = (0, 0, +) and sum
-// lambda_i (left edge)_i = (0, 0, -): the cone of the wrenches contains both
-// torque directions. Each left + right edge pair gives (2 n_i, 0), and the
-// n_i positively span the plane (a positive combination is 0 and n_0, n_1
-// are independent), so the cone contains the plane tau = 0 as well: it is
-// R^3. A tiny mu changes nothing in this argument (the three normals' lines
-// of action meet at the centre, but friction still supplies both torques).
-Grasp circle_120(const char* mu) {
-  return grasp(normal("100", "0", "-100", "0", mu),
-               normal("-660/13", "1120/13", "660/13", "-1120/13", mu),
-               normal("-660/13", "-1120/13", "660/13", "1120/13", mu));
-}
-
-// Contacts on a 152 degree arc of the same circle, at 0, 73.7 and 151.9
-// degrees ((28, 96): 7-24-25; (-1500/17, 800/17): 8-15-17), inward normals,
-// mu = 1/1000. The normals -p_i have angles 180, 253.7 and 331.9 degrees, all
+// Contacts on a 152 degree arc of circle_120's circle (radius 100), at 0,
+// 73.7 and 151.9 degrees ((28, 96): 7-24-25; (-1500/17, 800/17): 8-15-17),
+// inward normals, mu = 1/1000. The normals -p_i have angles 180, 253.7 and 331.9 degrees, all
 // within 76 degrees of d = (-1, -4) (angle 256.0); the cones' half angle is
 // atan(1/1000) < 0.06 degrees, so every force is within 76.1 < 90 degrees of
 // d and f . d > 0 for all six wrenches: the functional (d, 0) is positive on
@@ -198,17 +164,6 @@ Grasp two_finger_squeeze(const char* mu) {
                normal("-1", "0", "1", "1/2", mu));
 }
 
-// Antipodal fingers at (-1, 0), (1, 0), normals (1, 0), (-1, 0), mu = 1/2,
-// plus a third finger at (0, 3) pushing down. The four wrenches of the first
-// two, (1, m, -m), (1, -m, m), (-1, -m, -m), (-1, m, m) with m = 1/2, sum to
-// zero and any three of them are independent (det = 4 m^2), so the origin is
-// the centroid of a full tetrahedron: strictly inside already. More wrenches
-// only enlarge the hull: force closure, whatever the third finger does.
-Grasp antipodal_plus_third() {
-  return grasp(normal("-1", "0", "1", "0", "1/2"), normal("1", "0", "-1", "0", "1/2"),
-               normal("0", "3", "0", "-1", "1/2"));
-}
-
 // Three cone edges whose lines of action pass through one point q = (0, 0),
 // all other edges with torque > 0 about q. Contacts (100, 0), (0, 100),
 // (-100, -100); edges towards q: (-1, 0), (0, -1), (1, 1) (zero torque, and
@@ -228,24 +183,6 @@ Grasp concurrent_edges_fc() {
                cone("-100", "-100", "1", "1", "1", "0"));
 }
 
-// Both edges of every contact turn counterclockwise from the direction
-// towards the centre, so every torque about the centre is > 0: torques
-// (x fy - y fx) are 100, 200 | 100, 200 | 100, 300. The forces alone span the
-// plane, but no negative torque can be produced: NOT force closure.
-Grasp all_torques_positive() {
-  return grasp(cone("100", "0", "-1", "1", "-1", "2"), cone("0", "100", "-1", "-1", "-2", "-1"),
-               cone("-100", "-100", "1", "0", "2", "-1"));
-}
-
-// Paper Fig. 8: three contacts on one flat face, equal normals (0, 1),
-// mu = 1/2. Every force has fy = 1 (edges (-1/2, 1), (1/2, 1)), so all
-// wrenches lie in the plane fy = 1 (a flat hull) away from the origin. NOT
-// force closure.
-Grasp fig8_flat_face() {
-  return grasp(normal("0", "0", "0", "1", "1/2"), normal("1", "0", "0", "1", "1/2"),
-               normal("3", "0", "0", "1", "1/2"));
-}
-
 struct Case {
   const char* name;
   Grasp g;
@@ -254,19 +191,19 @@ struct Case {
 
 std::vector<Case> hand_cases() {
   return {
-      {"circle 120, mu 1", circle_120("1"), true},
-      {"circle 120, mu 1/1000", circle_120("1/1000"), true},
+      {"circle 120, mu 1", fc::test::circle_120("1"), true},
+      {"circle 120, mu 1/1000", fc::test::circle_120("1/1000"), true},
       {"arc 152, mu 1/1000", arc_152_small_mu(), false},
       {"two-finger squeeze, mu 1/2 (boundary)", two_finger_squeeze("1/2"), false},
       {"two-finger squeeze, mu 499/1000", two_finger_squeeze("499/1000"), false},
       {"two-finger squeeze, mu 501/1000", two_finger_squeeze("501/1000"), true},
       {"two-finger boundary, translated", translated(two_finger_squeeze("1/2"), q("0"), q("5")), false},
-      {"antipodal plus third", antipodal_plus_third(), true},
+      {"antipodal plus third", fc::test::antipodal_plus_third(), true},
       {"concurrent edges, boundary", concurrent_edges_boundary(), false},
       {"concurrent edges, boundary, translated", translated(concurrent_edges_boundary(), q("7"), q("3")), false},
       {"concurrent edges, one edge flipped", concurrent_edges_fc(), true},
-      {"all torques positive", all_torques_positive(), false},
-      {"Fig. 8 flat face", fig8_flat_face(), false},
+      {"all torques positive", fc::test::all_torques_positive(), false},
+      {"Fig. 8 flat face", fc::test::fig8_flat_face("1/2"), false},
   };
 }
 
@@ -330,11 +267,11 @@ TEST_CASE("hull_exact: the boundary cases reach the hull, not the early exit", "
   CHECK(passes_coordinate_precheck(translated(two_finger_squeeze("1/2"), q("0"), q("5"))));
   CHECK(passes_coordinate_precheck(translated(concurrent_edges_boundary(), q("7"), q("3"))));
   CHECK(passes_coordinate_precheck(arc_152_small_mu()));
-  CHECK(passes_coordinate_precheck(circle_120("1/1000")));
+  CHECK(passes_coordinate_precheck(fc::test::circle_120("1/1000")));
   // ... while these untranslated ones are caught by it (torques one-signed).
   CHECK_FALSE(passes_coordinate_precheck(two_finger_squeeze("1/2")));
   CHECK_FALSE(passes_coordinate_precheck(concurrent_edges_boundary()));
-  CHECK_FALSE(passes_coordinate_precheck(all_torques_positive()));
+  CHECK_FALSE(passes_coordinate_precheck(fc::test::all_torques_positive()));
 }
 
 TEST_CASE("hull_exact: wrench-level verdicts", "[hull_exact]") {

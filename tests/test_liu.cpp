@@ -23,6 +23,9 @@
 #include "kernels/hull_exact.hpp"
 #include "kernels/liu/liu.hpp"
 #include "kernels/wrenches.hpp"
+#include "family_grasps.hpp"
+#include "hand_built_grasps.hpp"
+#include "shifted_tetrahedron.hpp"
 #include "test_support.hpp"
 
 using fc::Grasp;
@@ -31,20 +34,14 @@ using fc::liu_ray_shoot;
 using fc::LiuForm;
 using fc::LiuOptions;
 using fc::LiuResult;
+using fc::test::grasp;
+using fc::test::normal;
+using fc::test::q;
+using fc::test::shifted_tetrahedron;
 using WD = fc::Wrench<double>;
 using WQ = fc::Wrench<mpq_class>;
 
 namespace {
-
-mpq_class q(const char* text) {
-  mpq_class r(text, 10);
-  r.canonicalize();
-  return r;
-}
-
-fc::Contact normal(const char* x, const char* y, const char* nx, const char* ny, const char* mu) {
-  return fc::Contact::with_normal(q(x), q(y), q(nx), q(ny), q(mu));
-}
 
 LiuOptions with_form(LiuForm form) {
   LiuOptions o;
@@ -55,18 +52,7 @@ LiuOptions with_form(LiuForm form) {
 const LiuForm kForms[] = {LiuForm::Dual, LiuForm::Primal};
 const char* form_name(LiuForm f) { return f == LiuForm::Dual ? "dual" : "primal"; }
 
-// The regular tetrahedron T with vertices v = (1,1,1), (1,-1,-1), (-1,1,-1),
-// (-1,-1,1), translated by c. T = { x : s.x >= -1 for each vertex s } (the
-// facet opposite v is s.x = -1 for s = v), and the centroid of T + c is c.
-// The ray from c to the origin is c - t*c; it stays in T + c while
-// t * s.c <= 1 for every s, so the exit parameter is t* = 1 / max_s s.c
-// (infinite when c = 0, the centroid being the origin itself).
-std::array<WD, 4> shifted_tetrahedron(double cx, double cy, double cz) {
-  return {
-      {{1 + cx, 1 + cy, 1 + cz}, {1 + cx, -1 + cy, -1 + cz}, {-1 + cx, 1 + cy, -1 + cz}, {-1 + cx, -1 + cy, 1 + cz}}};
-}
-
-// The same wrenches exactly, for the reference.
+// shifted_tetrahedron's wrenches exactly, for the reference.
 bool tetrahedron_exact_fc(const mpq_class& cx, const mpq_class& cy, const mpq_class& cz) {
   std::vector<WQ> w;
   const int v[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
@@ -76,17 +62,6 @@ bool tetrahedron_exact_fc(const mpq_class& cx, const mpq_class& cy, const mpq_cl
 
 // Exact wrenches of an exact grasp, torques about (0, 0).
 std::array<WQ, 6> exact_wrenches(const Grasp& g) { return fc::primitive_wrenches(fc::to_cone_grasp<mpq_class>(g)); }
-
-// All three contacts at one point (compared by value: the generators may
-// hand out rationals that are not canonical, e.g. 6/4).
-bool co_punctual(const Grasp& g) {
-  auto same = [](const mpq_class& a, const mpq_class& b) {
-    const mpq_class d = a - b;
-    return sgn(d) == 0;
-  };
-  const auto& c = g.contacts;
-  return same(c[0].x, c[1].x) && same(c[0].y, c[1].y) && same(c[0].x, c[2].x) && same(c[0].y, c[2].y);
-}
 
 // Do the six force vectors (fx, fy) positively span the plane? Exactly, via
 // the reference: lifted to (fx, fy, 0) together with (0, 0, +-1), the origin
@@ -111,38 +86,40 @@ struct FlatFace {
 std::vector<FlatFace> fig8_flat_faces() {
   const char* m = "1120/6351";
   return {
-      {"y=0, x=0,1,3",
-       fc::test::grasp(normal("0", "0", "0", "1", m), normal("1", "0", "0", "1", m), normal("3", "0", "0", "1", m))},
-      {"y=0, x=-50,10,90", fc::test::grasp(normal("-50", "0", "0", "1", m), normal("10", "0", "0", "1", m),
-                                           normal("90", "0", "0", "1", m))},
+      {"y=0, x=0,1,3", fc::test::fig8_flat_face(m)},
+      {"y=0, x=-50,10,90",
+       grasp(normal("-50", "0", "0", "1", m), normal("10", "0", "0", "1", m), normal("90", "0", "0", "1", m))},
       {"y=0, x=-1,0,1",
-       fc::test::grasp(normal("-1", "0", "0", "1", m), normal("0", "0", "0", "1", m), normal("1", "0", "0", "1", m))},
-      {"y=0, x=0,1,3, mu=3/4", fc::test::grasp(normal("0", "0", "0", "1", "3/4"), normal("1", "0", "0", "1", "3/4"),
-                                               normal("3", "0", "0", "1", "3/4"))},
-      {"y=0, x=0,1,3, mu=1/20", fc::test::grasp(normal("0", "0", "0", "1", "1/20"), normal("1", "0", "0", "1", "1/20"),
-                                                normal("3", "0", "0", "1", "1/20"))},
-      {"y=0, x=2,5,11, mu=1", fc::test::grasp(normal("2", "0", "0", "1", "1"), normal("5", "0", "0", "1", "1"),
-                                              normal("11", "0", "0", "1", "1"))},
-      {"y=-100, x=-60,-10,80", fc::test::grasp(normal("-60", "-100", "0", "1", m), normal("-10", "-100", "0", "1", m),
-                                               normal("80", "-100", "0", "1", m))},
-      {"y=7, normal down", fc::test::grasp(normal("1/3", "7", "0", "-1", m), normal("2/3", "7", "0", "-1", m),
-                                           normal("5", "7", "0", "-1", m))},
-      {"x=100, normal (-1,0)", fc::test::grasp(normal("100", "0", "-1", "0", m), normal("100", "30", "-1", "0", m),
-                                               normal("100", "-45", "-1", "0", m))},
-      {"slanted, direction (3,4)", fc::test::grasp(normal("1", "2", "-4", "3", m), normal("4", "6", "-4", "3", m),
-                                                   normal("10", "14", "-4", "3", m))},
+       grasp(normal("-1", "0", "0", "1", m), normal("0", "0", "0", "1", m), normal("1", "0", "0", "1", m))},
+      {"y=0, x=0,1,3, mu=3/4", fc::test::fig8_flat_face("3/4")},
+      {"y=0, x=0,1,3, mu=1/20", fc::test::fig8_flat_face("1/20")},
+      {"y=0, x=2,5,11, mu=1",
+       grasp(normal("2", "0", "0", "1", "1"), normal("5", "0", "0", "1", "1"), normal("11", "0", "0", "1", "1"))},
+      {"y=-100, x=-60,-10,80",
+       grasp(normal("-60", "-100", "0", "1", m), normal("-10", "-100", "0", "1", m),
+             normal("80", "-100", "0", "1", m))},
+      {"y=7, normal down",
+       grasp(normal("1/3", "7", "0", "-1", m), normal("2/3", "7", "0", "-1", m), normal("5", "7", "0", "-1", m))},
+      {"x=100, normal (-1,0)",
+       grasp(normal("100", "0", "-1", "0", m), normal("100", "30", "-1", "0", m), normal("100", "-45", "-1", "0", m))},
+      {"slanted, direction (3,4)",
+       grasp(normal("1", "2", "-4", "3", m), normal("4", "6", "-4", "3", m), normal("10", "14", "-4", "3", m))},
       {"slanted, direction (1,1)",
-       fc::test::grasp(normal("0", "0", "-1", "1", m), normal("1", "1", "-1", "1", m), normal("5", "5", "-1", "1", m))},
+       grasp(normal("0", "0", "-1", "1", m), normal("1", "1", "-1", "1", m), normal("5", "5", "-1", "1", m))},
   };
 }
 
 }  // namespace
 
+// The exit parameter on the tetrahedron T + c (shifted_tetrahedron): the ray
+// from its centroid c to the origin is c - t*c; it stays in T + c while
+// t * s.c <= 1 for every vertex s, so t* = 1 / max_s s.c (infinite when
+// c = 0, the centroid being the origin itself).
 TEST_CASE("liu: exit parameter of a translated tetrahedron", "[liu]") {
   struct Case {
     double cx, cy, cz;
     const char *ex, *ey, *ez;  // the same shift, exactly
-    double t;                  // 1 / max_s s.c (see shifted_tetrahedron)
+    double t;                  // 1 / max_s s.c (derived above)
     bool fc;
   };
   const double inf = std::numeric_limits<double>::infinity();
@@ -264,21 +241,12 @@ TEST_CASE("liu: power-of-two scaling of the wrenches changes nothing", "[liu]") 
 }
 
 TEST_CASE("liu: hand-built grasps with obvious verdicts", "[liu]") {
-  // Three contacts on the circle of radius 100 at 0, 120.5 and 239.5 degrees,
-  // inward normals, mu = 1: force closure with a wide margin (derivation in
-  // tests/test_hull_exact.cpp, circle_120).
-  const Grasp circle =
-      fc::test::grasp(normal("100", "0", "-100", "0", "1"), normal("-660/13", "1120/13", "660/13", "-1120/13", "1"),
-                      normal("-660/13", "-1120/13", "660/13", "1120/13", "1"));
-  // Antipodal fingers at (-1, 0), (1, 0), mu = 1/2, plus a finger at (0, 3)
-  // pushing down: force closure.
-  const Grasp antipodal = fc::test::grasp(normal("-1", "0", "1", "0", "1/2"), normal("1", "0", "-1", "0", "1/2"),
-                                          normal("0", "3", "0", "-1", "1/2"));
-  // Normals (1,4), (-1,4), (0,1) with mu = 1/5: every cone edge n +- mu*rot90(n)
-  // has fy > 0 (e.g. (1,4) gives (0.2, 4.2) and (1.8, 3.8)), so no
-  // combination of contact forces has fy < 0. Not force closure.
-  const Grasp all_up = fc::test::grasp(normal("-1", "0", "1", "4", "1/5"), normal("1", "0", "-1", "4", "1/5"),
-                                       normal("0", "3", "0", "1", "1/5"));
+  // Derivations in tests/hand_built_grasps.hpp: circle_120 at mu = 1 and the
+  // antipodal pair plus a third finger are force closure with a wide margin;
+  // every cone edge of all_forces_up has fy > 0, not force closure.
+  const Grasp circle = fc::test::circle_120("1");
+  const Grasp antipodal = fc::test::antipodal_plus_third();
+  const Grasp all_up = fc::test::all_forces_up();
   for (LiuForm form : kForms) {
     INFO("form " << form_name(form));
     CHECK(liu_ray_shoot(fc::to_cone_grasp<double>(circle), with_form(form)).force_closure);
@@ -351,8 +319,7 @@ TEST_CASE("liu: the centroid of a flat hull is only in its relative interior", "
   // plane's normal, so it leaves the hull at once: t* = 0. Compare a
   // full-dimensional grasp, whose centroid is an interior point.
   const Grasp flat = fig8_flat_faces()[0].g;  // y = 0, normals (0, 1): plane fy = 1
-  const Grasp full = fc::test::grasp(normal("-1", "0", "1", "0", "1/2"), normal("1", "0", "-1", "0", "1/2"),
-                                     normal("0", "3", "0", "-1", "1/2"));
+  const Grasp full = fc::test::antipodal_plus_third();
   auto centred = [](const Grasp& g) {
     const auto w = exact_wrenches(g);
     WQ p{mpq_class(0), mpq_class(0), mpq_class(0)};
@@ -393,9 +360,7 @@ TEST_CASE("liu: co-punctual contacts are misjudged (the method's blind spot)", "
   // beyond the origin: Liu reports force closure in exact arithmetic too.
   // Liu's original makes no rank check; Zheng and Qian's enhanced version
   // (paper ref. [37]) adds one.
-  const char* m = "1120/6351";
-  const Grasp at_origin =
-      fc::test::grasp(normal("0", "0", "1", "0", m), normal("0", "0", "-1", "0", m), normal("0", "0", "0", "1", m));
+  const Grasp at_origin = fc::test::copunctual_at_origin();
   REQUIRE_FALSE(fc::hull_exact_force_closure(at_origin));
   REQUIRE(forces_span_plane(at_origin));
   for (LiuForm form : kForms) {
@@ -405,8 +370,9 @@ TEST_CASE("liu: co-punctual contacts are misjudged (the method's blind spot)", "
     CHECK(r.force_closure);  // the wrong verdict, as the method states it
   }
   // Forces that do not span the plane (all normals with ny > 0): both agree.
+  const char* m = "1120/6351";
   const Grasp one_side =
-      fc::test::grasp(normal("0", "0", "1", "1", m), normal("0", "0", "-1", "1", m), normal("0", "0", "0", "1", m));
+      grasp(normal("0", "0", "1", "1", m), normal("0", "0", "-1", "1", m), normal("0", "0", "0", "1", m));
   REQUIRE_FALSE(forces_span_plane(one_side));
   CHECK_FALSE(fc::liu_force_closure(fc::to_cone_grasp<double>(one_side)));
 }
@@ -434,17 +400,10 @@ Tally differential(const std::vector<Grasp>& grasps) {
       t.library_errors[f] += r.library_error;
       if (r.force_closure == exact) continue;
       ++t.disagreements[f];
-      if (!exact && r.force_closure && co_punctual(g) && forces_span_plane(g)) ++t.blind_spot[f];
+      if (!exact && r.force_closure && fc::test::co_punctual(g) && forces_span_plane(g)) ++t.blind_spot[f];
     }
   }
   return t;
-}
-
-std::vector<Grasp> family(GraspFamily f, int count, std::uint64_t seed) {
-  fc::GraspGenerator gen(seed);
-  std::vector<Grasp> out;
-  for (int i = 0; i < count; ++i) out.push_back(gen.next(f));
-  return out;
 }
 
 }  // namespace
@@ -484,7 +443,7 @@ TEST_CASE("liu against hull-exact on each grasp family", "[liu][differential]") 
   for (const Run& run : runs) {
     const auto seed = fc::test::seed(run.seed);
     INFO("family " << run.name << ", 10,000 grasps, seed " << seed << " (override with FC_TEST_SEED)");
-    const Tally t = differential(family(run.family, 10000, seed));
+    const Tally t = differential(fc::test::family_grasps(run.family, 10000, seed));
     CHECK(t.force_closure > 100);
     CHECK(t.force_closure < 9900);
     for (int f = 0; f < 2; ++f) {

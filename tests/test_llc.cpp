@@ -19,6 +19,7 @@
 #include "kernels/evaluate.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/llc/llc.hpp"
+#include "family_grasps.hpp"
 #include "test_support.hpp"
 
 using fc::Grasp;
@@ -359,14 +360,8 @@ void check_grasp(const Grasp& g, Tally& t) {
 }
 
 Tally run_family(fc::GraspFamily family, const char* name, int count, std::uint64_t default_seed) {
-  const auto seed = fc::test::seed(default_seed);
-  INFO("family " << name << ", seed " << seed << " (override with FC_TEST_SEED)");
-  fc::GraspGenerator gen(seed);
   Tally t;
-  for (int i = 0; i < count; ++i) {
-    INFO("grasp " << i);
-    check_grasp(gen.next(family), t);
-  }
+  fc::test::for_each_family_grasp(family, name, count, default_seed, [&](const Grasp& g) { check_grasp(g, t); });
   return t;
 }
 

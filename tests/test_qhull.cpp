@@ -1,7 +1,8 @@
 // kernels/qhull, GraspIt!'s check through libqhull_r: the obvious verdicts on
-// generic grasps and wrench sets (derivations beside each case), the sign
-// convention of qhull's facet offsets, the error path on a flat (Fig. 8)
-// grasp, and repeated calls without memory growth.
+// generic grasps (derivations in tests/hand_built_grasps.hpp) and wrench sets
+// (derivations beside each case), the sign convention of qhull's facet
+// offsets, the error path on a flat (Fig. 8) grasp, and repeated calls without
+// memory growth.
 #include <catch2/catch.hpp>
 
 #include <gmpxx.h>
@@ -16,68 +17,14 @@
 #include "kernels/cone_grasp.hpp"
 #include "kernels/qhull.hpp"
 #include "kernels/wrenches.hpp"
+#include "hand_built_grasps.hpp"
 
-using fc::Contact;
 using fc::Grasp;
 using fc::qhull_force_closure;
 using fc::QhullResult;
 using WD = fc::Wrench<double>;
 
 namespace {
-
-mpq_class q(const char* text) {
-  mpq_class r(text, 10);
-  r.canonicalize();
-  return r;
-}
-
-Contact normal(const char* x, const char* y, const char* nx, const char* ny, const char* mu) {
-  return Contact::with_normal(q(x), q(y), q(nx), q(ny), q(mu));
-}
-
-Contact cone(const char* x, const char* y, const char* lx, const char* ly, const char* rx, const char* ry) {
-  return Contact::with_cone(q(x), q(y), q(lx), q(ly), q(rx), q(ry));
-}
-
-Grasp grasp(Contact a, Contact b, Contact c) {
-  Grasp g;
-  g.contacts = {std::move(a), std::move(b), std::move(c)};
-  return g;
-}
-
-// Three contacts on the circle of radius 100 at 0, 120.5 and 239.5 degrees,
-// inward normals, mu = 1: force closure with a wide margin (the derivation is
-// in tests/test_hull_exact.cpp, circle_120: friction supplies both torque
-// signs, the three normals positively span the plane).
-Grasp circle_120_mu1() {
-  return grasp(normal("100", "0", "-100", "0", "1"),
-               normal("-660/13", "1120/13", "660/13", "-1120/13", "1"),
-               normal("-660/13", "-1120/13", "660/13", "1120/13", "1"));
-}
-
-// Antipodal fingers at (-1, 0), (1, 0) with normals (1, 0), (-1, 0) and
-// mu = 1/2, plus a third finger at (0, 3) pushing down: the first four
-// wrenches already have the origin as the centroid of a full tetrahedron.
-// Force closure.
-Grasp antipodal_plus_third() {
-  return grasp(normal("-1", "0", "1", "0", "1/2"), normal("1", "0", "-1", "0", "1/2"),
-               normal("0", "3", "0", "-1", "1/2"));
-}
-
-// Every edge has a positive torque about the centre (100 to 300): no negative
-// torque can be produced. Not force closure, far from the boundary.
-Grasp all_torques_positive() {
-  return grasp(cone("100", "0", "-1", "1", "-1", "2"), cone("0", "100", "-1", "-1", "-2", "-1"),
-               cone("-100", "-100", "1", "0", "2", "-1"));
-}
-
-// Paper Fig. 8: contacts on one flat face, equal normals (0, 1), mu = 1/2.
-// Every wrench has fy = 1: the six wrenches are coplanar (a flat hull), the
-// plane misses the origin. Not force closure; qhull's initial simplex is flat.
-Grasp fig8_flat_face() {
-  return grasp(normal("0", "0", "0", "1", "1/2"), normal("1", "0", "0", "1", "1/2"),
-               normal("3", "0", "0", "1", "1/2"));
-}
 
 // Resident set size in bytes (Linux /proc/self/statm, second field).
 long resident_bytes() {
@@ -93,7 +40,7 @@ long resident_bytes() {
 
 TEST_CASE("qhull: obvious verdicts on generic grasps", "[qhull]") {
   SECTION("force closure, wide margin") {
-    for (const Grasp& g : {circle_120_mu1(), antipodal_plus_third()}) {
+    for (const Grasp& g : {fc::test::circle_120("1"), fc::test::antipodal_plus_third()}) {
       const QhullResult r = qhull_force_closure(fc::to_cone_grasp<double>(g));
       CHECK_FALSE(r.precision_error);
       CHECK(r.force_closure);
@@ -103,7 +50,7 @@ TEST_CASE("qhull: obvious verdicts on generic grasps", "[qhull]") {
     }
   }
   SECTION("not force closure, wide margin") {
-    const QhullResult r = qhull_force_closure(all_torques_positive());
+    const QhullResult r = qhull_force_closure(fc::test::all_torques_positive());
     CHECK_FALSE(r.precision_error);
     CHECK_FALSE(r.force_closure);
   }
@@ -135,7 +82,7 @@ TEST_CASE("qhull: facet offsets are the origin's signed distance (outward normal
 }
 
 TEST_CASE("qhull: a flat (Fig. 8) grasp is an error or not force closure, never a crash", "[qhull]") {
-  const QhullResult r = qhull_force_closure(fig8_flat_face());
+  const QhullResult r = qhull_force_closure(fc::test::fig8_flat_face("1/2"));
   CHECK_FALSE(r.force_closure);
   // GraspIt's options do not joggle: qhull reports the flat initial simplex
   // as an error, which GraspIt (and we) turn into "not force closure".
@@ -143,7 +90,7 @@ TEST_CASE("qhull: a flat (Fig. 8) grasp is an error or not force closure, never 
 
   // Joggled, the points become a thin full-dimensional set near the plane
   // fy = 1, still far from the origin.
-  const QhullResult j = qhull_force_closure(fc::to_cone_grasp<double>(fig8_flat_face()),
+  const QhullResult j = qhull_force_closure(fc::to_cone_grasp<double>(fc::test::fig8_flat_face("1/2")),
                                             fc::kQhullJoggleOptions);
   CHECK_FALSE(j.force_closure);
 }
@@ -166,8 +113,8 @@ TEST_CASE("qhull: degenerate and non-finite inputs are errors, not crashes", "[q
 }
 
 TEST_CASE("qhull: 10,000 calls do not grow memory", "[qhull]") {
-  const fc::ConeGrasp<double> good = fc::to_cone_grasp<double>(circle_120_mu1());
-  const fc::ConeGrasp<double> flat = fc::to_cone_grasp<double>(fig8_flat_face());
+  const fc::ConeGrasp<double> good = fc::to_cone_grasp<double>(fc::test::circle_120("1"));
+  const fc::ConeGrasp<double> flat = fc::to_cone_grasp<double>(fc::test::fig8_flat_face("1/2"));
   // Warm up (the first calls allocate stdio buffers, /dev/null's FILE, ...).
   for (int i = 0; i < 100; ++i) {
     qhull_force_closure(good);

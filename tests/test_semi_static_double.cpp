@@ -11,6 +11,7 @@
 #include "corpus/dyadic.hpp"
 #include "kernels/evaluate.hpp"
 #include "predicates/number_types.hpp"
+#include "random_rational.hpp"
 #include "test_support.hpp"
 
 using fc::Rational;
@@ -27,11 +28,7 @@ TEST_CASE("SemiStaticDouble bounds the error of random programs in its safe rang
     std::vector<int> depth;
     const int scale = static_cast<int>(rng() % 120) - 60;  // magnitudes 2^-70 .. 2^70
     for (int i = 0; i < 6; ++i) {
-      Rational q(static_cast<long>(rng() % 2000001) - 1000000, static_cast<long>(rng() % 999 + 1));
-      q.canonicalize();
-      if (scale >= 0) mpz_mul_2exp(q.get_num_mpz_t(), q.get_num_mpz_t(), scale);
-      else mpz_mul_2exp(q.get_den_mpz_t(), q.get_den_mpz_t(), -scale);
-      q.canonicalize();
+      const Rational q = fc::test::random_scaled_rational(rng, scale);
       ex.push_back(q);
       sd.push_back(fc::from_rational<SemiStaticDouble>(q));
       REQUIRE(SemiStaticDouble::in_safe_range(sd.back().magnitude()));
@@ -105,6 +102,13 @@ TEST_CASE("rescale_to_unit_size scales positions together and each edge alone, e
   CHECK(ct.c[0].y.value() == ct_before.c[0].y.value());  // left unchanged
   // So is a subnormal one.
   tiny.contacts[0].x = fc::power_of_two(-1060);
+  ct = fc::to_cone_grasp<fc::SemiStaticDouble>(tiny);
+  CHECK_FALSE(fc::rescale_to_unit_size(ct));
+  // And a normal one the scaling would push below the normal range: 2^-997
+  // beside 3 * 2^778 would become 2^-1776, a zero that looks exact (found by
+  // the verdict-agreement fuzzer).
+  tiny.contacts[0].x = fc::power_of_two(-997);
+  tiny.contacts[1].x = 3 * fc::power_of_two(778);
   ct = fc::to_cone_grasp<fc::SemiStaticDouble>(tiny);
   CHECK_FALSE(fc::rescale_to_unit_size(ct));
 }

@@ -1,6 +1,7 @@
 // Helpers shared by the tests: the seed every randomized test prints and lets
-// FC_TEST_SEED override, small constructors for exact grasps, a scratch
-// directory, and the reader's verdict on a grasp as written.
+// FC_TEST_SEED override, small constructors for exact grasps (from rationals
+// or from their text), a predicate on grasps, a scratch directory, and the
+// reader's verdict on a grasp as written.
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -24,16 +25,46 @@ inline std::uint64_t seed(std::uint64_t fallback) {
   return fallback;
 }
 
-inline mpq_class q(const char* text) { return mpq_class(text); }  // "3/4", "-2"
+// A rational from its text ("3/4", "-2"), canonical: GMP's arithmetic and ==
+// assume lowest terms, and a hand-written "2/4" would otherwise break them.
+inline mpq_class q(const char* text) {
+  mpq_class r(text);
+  r.canonicalize();
+  return r;
+}
 
+// A contact with inward normal (nx, ny) and friction mu, from rationals.
 inline Contact contact(mpq_class x, mpq_class y, mpq_class nx, mpq_class ny, mpq_class mu) {
   return Contact::with_normal(std::move(x), std::move(y), std::move(nx), std::move(ny), std::move(mu));
 }
 
+// A contact with inward normal (nx, ny) and friction mu, every number as text
+// ("660/13"): how the hand-built grasps of the kernel tests are written.
+inline Contact normal(const char* x, const char* y, const char* nx, const char* ny, const char* mu) {
+  return contact(q(x), q(y), q(nx), q(ny), q(mu));
+}
+
+// A contact given by its cone's edge directions (lx, ly) and (rx, ry), as text.
+inline Contact cone(const char* x, const char* y, const char* lx, const char* ly, const char* rx, const char* ry) {
+  return Contact::with_cone(q(x), q(y), q(lx), q(ly), q(rx), q(ry));
+}
+
+// The grasp of three contacts, in this order.
 inline Grasp grasp(Contact a, Contact b, Contact c) {
   Grasp g;
   g.contacts = {std::move(a), std::move(b), std::move(c)};
   return g;
+}
+
+// All three contacts at one point, compared by value: the generators may hand
+// out rationals that are not canonical (e.g. 6/4), for which == is wrong.
+inline bool co_punctual(const Grasp& g) {
+  auto same = [](const mpq_class& a, const mpq_class& b) {
+    const mpq_class d = a - b;
+    return sgn(d) == 0;
+  };
+  const auto& c = g.contacts;
+  return same(c[0].x, c[1].x) && same(c[0].y, c[1].y) && same(c[0].x, c[2].x) && same(c[0].y, c[2].y);
 }
 
 // A fresh directory under the system temp dir, removed at scope exit.

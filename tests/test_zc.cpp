@@ -18,53 +18,18 @@
 #include "kernels/evaluate.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/zc/zc.hpp"
+#include "family_grasps.hpp"
+#include "hand_built_grasps.hpp"
 #include "test_support.hpp"
 
-using fc::Contact;
 using fc::Grasp;
 using fc::ZcStop;
+using fc::test::grasp;
+using fc::test::normal;
 
 namespace {
 
-mpq_class q(const char* text) {
-  mpq_class r(text, 10);
-  r.canonicalize();
-  return r;
-}
-
-Contact normal(const char* x, const char* y, const char* nx, const char* ny, const char* mu) {
-  return Contact::with_normal(q(x), q(y), q(nx), q(ny), q(mu));
-}
-
-Grasp grasp(Contact a, Contact b, Contact c) {
-  Grasp g;
-  g.contacts = {std::move(a), std::move(b), std::move(c)};
-  return g;
-}
-
 fc::ConeGrasp<double> in_double(const Grasp& g) { return fc::to_cone_grasp<double>(g); }
-
-// See tests/test_gjk.cpp for the derivations of these three.
-Grasp circle_120_mu1() {
-  return grasp(normal("100", "0", "-100", "0", "1"), normal("-660/13", "1120/13", "660/13", "-1120/13", "1"),
-               normal("-660/13", "-1120/13", "660/13", "1120/13", "1"));
-}
-Grasp all_push_right() {
-  return grasp(normal("0", "0", "1", "0", "1/2"), normal("0", "3", "1", "0", "1/2"),
-               normal("2", "-1", "1", "0", "1/2"));
-}
-// Every edge has fx >= 1 (normals (2,1), (2,-1), (1,0) turned by at most
-// atan(1/5)): the plane fx = 0 separates the origin from the hull, NOT FC.
-// Unlike all_push_right, whose wrenches all have fx = 1 (a flat hull that the
-// rank test rejects), this hull is full-dimensional, so the ray is shot.
-Grasp push_right_spread() {
-  return grasp(normal("0", "0", "2", "1", "1/5"), normal("0", "3", "2", "-1", "1/5"),
-               normal("2", "-1", "1", "0", "1/5"));
-}
-Grasp copunctual_flat() {
-  return grasp(normal("1", "2", "1", "0", "1/2"), normal("1", "2", "-1", "1", "1/2"),
-               normal("1", "2", "-1", "-1", "1/2"));
-}
 
 // Near the boundary, origin outside: found by a seeded search over small
 // integer grasps with the paper's mu. hull-exact says NOT FC; the default run
@@ -81,23 +46,25 @@ Grasp near_boundary_outside() {
 }  // namespace
 
 TEST_CASE("ZC: clear force closure and clear non-force closure", "[zc]") {
-  REQUIRE(fc::hull_exact_force_closure(circle_120_mu1()));
-  REQUIRE_FALSE(fc::hull_exact_force_closure(all_push_right()));
-  REQUIRE_FALSE(fc::hull_exact_force_closure(push_right_spread()));
-  CHECK(fc::zc_force_closure(in_double(circle_120_mu1())));
-  CHECK_FALSE(fc::zc_force_closure(in_double(all_push_right())));
-  CHECK_FALSE(fc::zc_force_closure(in_double(push_right_spread())));
-  CHECK(fc::evaluate<fc::precision::Double>(fc::ZcKernel{}, circle_120_mu1()) == fc::Verdict::ForceClosure);
-  CHECK(fc::evaluate<fc::precision::Double>(fc::ZcKernel{}, all_push_right()) == fc::Verdict::NotForceClosure);
+  REQUIRE(fc::hull_exact_force_closure(fc::test::circle_120("1")));
+  REQUIRE_FALSE(fc::hull_exact_force_closure(fc::test::all_push_right()));
+  REQUIRE_FALSE(fc::hull_exact_force_closure(fc::test::push_right_spread()));
+  CHECK(fc::zc_force_closure(in_double(fc::test::circle_120("1"))));
+  CHECK_FALSE(fc::zc_force_closure(in_double(fc::test::all_push_right())));
+  CHECK_FALSE(fc::zc_force_closure(in_double(fc::test::push_right_spread())));
+  CHECK(fc::evaluate<fc::precision::Double>(fc::ZcKernel{}, fc::test::circle_120("1")) == fc::Verdict::ForceClosure);
+  CHECK(fc::evaluate<fc::precision::Double>(fc::ZcKernel{}, fc::test::all_push_right()) ==
+        fc::Verdict::NotForceClosure);
 
-  const auto in = fc::zc_ray_shoot(in_double(circle_120_mu1()), fc::ZC_DEFAULT_EPSILON);
+  const auto in = fc::zc_ray_shoot(in_double(fc::test::circle_120("1")), fc::ZC_DEFAULT_EPSILON);
   CHECK(in.stop == ZcStop::ReachedBoundary);
   CHECK(in.exit_parameter > 1);
-  const auto out = fc::zc_ray_shoot(in_double(push_right_spread()), fc::ZC_DEFAULT_EPSILON);
+  const auto out = fc::zc_ray_shoot(in_double(fc::test::push_right_spread()), fc::ZC_DEFAULT_EPSILON);
   CHECK(out.stop == ZcStop::PassedOrigin);
   CHECK(out.exit_parameter <= 1);
   // All wrenches of all_push_right have fx = 1: a flat hull, rejected unshot.
-  CHECK(fc::zc_ray_shoot(in_double(all_push_right()), fc::ZC_DEFAULT_EPSILON).stop == ZcStop::NotFullDimensional);
+  CHECK(fc::zc_ray_shoot(in_double(fc::test::all_push_right()), fc::ZC_DEFAULT_EPSILON).stop ==
+        ZcStop::NotFullDimensional);
 }
 
 TEST_CASE("ZC at the default epsilon agrees with hull-exact on generic grasps", "[zc][differential]") {
@@ -115,11 +82,8 @@ TEST_CASE("ZC at the default epsilon agrees with hull-exact on generic grasps", 
     force_closure += truth;
     disagreements += fc::zc_force_closure(in_double(g)) != truth;
   }
-  fc::GraspGenerator gen(seed);
-  for (int i = 0; i < 5000; ++i) {
-    const Grasp g = gen.next(fc::GraspFamily::Generic);
+  for (const Grasp& g : fc::test::family_grasps(fc::GraspFamily::Generic, 5000, seed))
     disagreements += fc::zc_force_closure(in_double(g)) != fc::hull_exact_force_closure(g);
-  }
   CHECK(force_closure > 5000);
   CHECK(disagreements == 0);
 }
@@ -143,10 +107,8 @@ TEST_CASE("ZC errs once epsilon is too large: 1e-2 wrong, 7e-3 and the default r
 TEST_CASE("ZC's epsilon errors are one-sided: false FC only (iterates approach X from outside)", "[zc][epsilon]") {
   const auto seed = fc::test::seed(2);
   INFO("seed " << seed << " (override with FC_TEST_SEED)");
-  fc::GraspGenerator gen(seed);
   long false_fc = 0, false_not = 0, default_errors = 0;
-  for (int i = 0; i < 3000; ++i) {
-    const Grasp g = gen.next(fc::GraspFamily::Generic);
+  for (const Grasp& g : fc::test::family_grasps(fc::GraspFamily::Generic, 3000, seed)) {
     const bool truth = fc::hull_exact_force_closure(g);
     const bool loose = fc::zc_force_closure(in_double(g), 1e-2);
     false_fc += loose && !truth;
@@ -162,10 +124,10 @@ TEST_CASE("ZC's epsilon errors are one-sided: false FC only (iterates approach X
 }
 
 TEST_CASE("ZC: a flat hull through the origin fails the rank test (NOT FC)", "[zc][boundary]") {
-  // Co-punctual contacts (tests/test_gjk.cpp): the origin is in the relative
+  // Co-punctual contacts (copunctual_flat): the origin is in the relative
   // interior of a flat hull, so a ray inside the plane would reach it before
   // the boundary; the rank test says NOT FC first.
-  const Grasp g = copunctual_flat();
+  const Grasp g = fc::test::copunctual_flat();
   REQUIRE_FALSE(fc::hull_exact_force_closure(g));
   const auto r = fc::zc_ray_shoot(in_double(g), fc::ZC_DEFAULT_EPSILON);
   CHECK(r.stop == ZcStop::NotFullDimensional);

@@ -22,57 +22,35 @@
 #include "kernels/hull_exact.hpp"
 #include "kernels/wrenches.hpp"
 #include "kernels/zw/zw.hpp"
+#include "family_grasps.hpp"
+#include "hand_built_grasps.hpp"
+#include "shifted_tetrahedron.hpp"
 #include "test_support.hpp"
 
 using fc::Grasp;
 using fc::GraspFamily;
+using fc::test::grasp;
+using fc::test::normal;
+using fc::test::shifted_tetrahedron;
 using fc::zw_q_distance;
 using fc::ZwOptions;
 using fc::ZwResult;
 using WD = fc::Wrench<double>;
 
-namespace {
-
-mpq_class q(const char* text) {
-  mpq_class r(text, 10);
-  r.canonicalize();
-  return r;
-}
-
-fc::Contact normal(const char* x, const char* y, const char* nx, const char* ny, const char* mu) {
-  return fc::Contact::with_normal(q(x), q(y), q(nx), q(ny), q(mu));
-}
-
-// The ruler itself translated by c: T + c, T the regular tetrahedron with
-// vertices (1,1,1), (1,-1,-1), (-1,1,-1), (-1,-1,1), T = { x : s.x >= -1 for
-// each vertex s }. Against the same T as ruler (s.q_j = 3 if s = q_j, else
-// -1):
+// The ruler itself translated by c: T + c (shifted_tetrahedron), T the
+// regular tetrahedron with vertices (1,1,1), (1,-1,-1), (-1,1,-1), (-1,-1,1),
+// T = { x : s.x >= -1 for each vertex s }. Against the same T as ruler
+// (s.q_j = 3 if s = q_j, else -1):
 //   Q- = max { r : r*q_j - c in T for all j } = 1 - max_s s.c (when >= 0);
 //   Q+ for c = (a, 0, 0), a > 1: x in rT and x - c in T give, adding the
 //        facet inequalities of s = (-1,1,-1), (-1,-1,1) for rT and of
 //        s = (1,1,1), (1,-1,-1) for T + c, x1 <= r and x1 >= a - 1; the
 //        point x = (a - 1, 0, 0) attains it: Q+ = a - 1.
-std::array<WD, 4> shifted_ruler(double cx, double cy, double cz) {
-  return {
-      {{1 + cx, 1 + cy, 1 + cz}, {1 + cx, -1 + cy, -1 + cz}, {-1 + cx, 1 + cy, -1 + cz}, {-1 + cx, -1 + cy, 1 + cz}}};
-}
-
-bool co_punctual(const Grasp& g) {
-  auto same = [](const mpq_class& a, const mpq_class& b) {
-    const mpq_class d = a - b;  // by value: generated rationals may not be canonical
-    return sgn(d) == 0;
-  };
-  const auto& c = g.contacts;
-  return same(c[0].x, c[1].x) && same(c[0].y, c[1].y) && same(c[0].x, c[2].x) && same(c[0].y, c[2].y);
-}
-
-}  // namespace
-
 TEST_CASE("zw: Q+ and Q- of the translated ruler", "[zw]") {
   struct Case {
     double cx, cy, cz;
     bool equilibrium, fc;
-    double q_plus, q_minus;  // see shifted_ruler
+    double q_plus, q_minus;  // derived above the test case
   };
   const Case cases[] = {
       {0.0, 0.0, 0.0, true, true, 0.0, 1.0},     // A = Q
@@ -84,7 +62,7 @@ TEST_CASE("zw: Q+ and Q- of the translated ruler", "[zw]") {
   };
   for (const Case& c : cases) {
     INFO("shift (" << c.cx << ", " << c.cy << ", " << c.cz << ")");
-    const auto w = shifted_ruler(c.cx, c.cy, c.cz);
+    const auto w = shifted_tetrahedron(c.cx, c.cy, c.cz);
     // The derivation is in the given coordinates: no scaling. (The default
     // scaling halves or quarters the forces for c = (1|1.5|3, 0, 0), which
     // changes the values of Q+ and Q-, not their signs: checked below.)
@@ -118,7 +96,7 @@ TEST_CASE("zw: scaling the wrenches scales Q+ and Q-, not the verdict", "[zw]") 
   // With the default ZwOptions::Scaling::ForceTorque the LPs see
   // bit-identical numbers for every power-of-two scale: Q+ and Q- (reported
   // in the scaled coordinates) and the verdict do not change at all.
-  const auto in0 = shifted_ruler(0.5, 0.0, 0.0), out0 = shifted_ruler(1.5, 0.0, 0.0);
+  const auto in0 = shifted_tetrahedron(0.5, 0.0, 0.0), out0 = shifted_tetrahedron(1.5, 0.0, 0.0);
   const ZwResult a0 = zw_q_distance(in0.data(), in0.size()), b0 = zw_q_distance(out0.data(), out0.size());
   CHECK(a0.force_closure);
   CHECK_FALSE(b0.equilibrium);
@@ -145,16 +123,12 @@ TEST_CASE("zw: scaling the wrenches scales Q+ and Q-, not the verdict", "[zw]") 
 }
 
 TEST_CASE("zw: hand-built grasps with obvious verdicts", "[zw]") {
-  // As in tests/test_liu.cpp: circle_120 (force closure, derivation in
-  // tests/test_hull_exact.cpp), antipodal pair plus a third finger (force
-  // closure), and all cone edges with fy > 0 (not force closure).
-  const Grasp circle =
-      fc::test::grasp(normal("100", "0", "-100", "0", "1"), normal("-660/13", "1120/13", "660/13", "-1120/13", "1"),
-                      normal("-660/13", "-1120/13", "660/13", "1120/13", "1"));
-  const Grasp antipodal = fc::test::grasp(normal("-1", "0", "1", "0", "1/2"), normal("1", "0", "-1", "0", "1/2"),
-                                          normal("0", "3", "0", "-1", "1/2"));
-  const Grasp all_up = fc::test::grasp(normal("-1", "0", "1", "4", "1/5"), normal("1", "0", "-1", "4", "1/5"),
-                                       normal("0", "3", "0", "1", "1/5"));
+  // As in tests/test_liu.cpp (derivations in tests/hand_built_grasps.hpp):
+  // two force-closure grasps, and one whose cone edges all have fy > 0 (not
+  // force closure).
+  const Grasp circle = fc::test::circle_120("1");
+  const Grasp antipodal = fc::test::antipodal_plus_third();
+  const Grasp all_up = fc::test::all_forces_up();
   CHECK(fc::zw_force_closure(fc::to_cone_grasp<double>(circle)));
   CHECK(fc::zw_force_closure(fc::to_cone_grasp<double>(antipodal)));
   const ZwResult r = zw_q_distance(fc::to_cone_grasp<double>(all_up));
@@ -172,8 +146,7 @@ TEST_CASE("zw: Q+ separates the Fig. 8 flat faces", "[zw][fig8]") {
   // is outside A, and Q+ says so at once ("the problematic case of objects
   // (h) and (i) is easily detected", paper Sec. 4.2).
   const char* m = "1120/6351";
-  const Grasp flat =
-      fc::test::grasp(normal("0", "0", "0", "1", m), normal("1", "0", "0", "1", m), normal("3", "0", "0", "1", m));
+  const Grasp flat = fc::test::fig8_flat_face(m);
   REQUIRE_FALSE(fc::hull_exact_force_closure(flat));
   const ZwResult r = zw_q_distance(fc::to_cone_grasp<double>(flat));
   CHECK_FALSE(r.library_error);
@@ -184,12 +157,10 @@ TEST_CASE("zw: Q+ separates the Fig. 8 flat faces", "[zw][fig8]") {
 
   // Other spacings, mu and directions: Q+ > 0 on each (the plane misses the origin).
   const Grasp others[] = {
-      fc::test::grasp(normal("-50", "0", "0", "1", m), normal("10", "0", "0", "1", m), normal("90", "0", "0", "1", m)),
-      fc::test::grasp(normal("2", "0", "0", "1", "1"), normal("5", "0", "0", "1", "1"),
-                      normal("11", "0", "0", "1", "1")),
-      fc::test::grasp(normal("100", "0", "-1", "0", m), normal("100", "30", "-1", "0", m),
-                      normal("100", "-45", "-1", "0", m)),
-      fc::test::grasp(normal("1", "2", "-4", "3", m), normal("4", "6", "-4", "3", m), normal("10", "14", "-4", "3", m)),
+      grasp(normal("-50", "0", "0", "1", m), normal("10", "0", "0", "1", m), normal("90", "0", "0", "1", m)),
+      grasp(normal("2", "0", "0", "1", "1"), normal("5", "0", "0", "1", "1"), normal("11", "0", "0", "1", "1")),
+      grasp(normal("100", "0", "-1", "0", m), normal("100", "30", "-1", "0", m), normal("100", "-45", "-1", "0", m)),
+      grasp(normal("1", "2", "-4", "3", m), normal("4", "6", "-4", "3", m), normal("10", "14", "-4", "3", m)),
   };
   for (const Grasp& g : others) {
     REQUIRE_FALSE(fc::hull_exact_force_closure(g));
@@ -205,9 +176,7 @@ TEST_CASE("zw: a flat hull through the origin is equilibrium, not force closure"
   // in the relative interior of a flat A. Q+ = 0 (equilibrium) and Q- = 0
   // (no tetrahedron of positive size fits in a plane): not force closure.
   // Liu's ray shooting calls this grasp force closure (tests/test_liu.cpp).
-  const char* m = "1120/6351";
-  const Grasp g =
-      fc::test::grasp(normal("0", "0", "1", "0", m), normal("0", "0", "-1", "0", m), normal("0", "0", "0", "1", m));
+  const Grasp g = fc::test::copunctual_at_origin();
   REQUIRE_FALSE(fc::hull_exact_force_closure(g));
   const ZwResult r = zw_q_distance(fc::to_cone_grasp<double>(g));
   CHECK_FALSE(r.library_error);
@@ -235,7 +204,7 @@ Tally differential(const std::vector<Grasp>& grasps) {
     const bool exact = fc::hull_exact_force_closure(g);
     ++t.grasps;
     t.force_closure += exact;
-    t.co_punctual += co_punctual(g);
+    t.co_punctual += fc::test::co_punctual(g);
     const fc::ConeGrasp<double> d = fc::to_cone_grasp<double>(g);
     const ZwResult r = zw_q_distance(d);
     t.disagreements += r.force_closure != exact;
@@ -253,7 +222,7 @@ Tally differential(const std::vector<Grasp>& grasps) {
 TEST_CASE("zw agrees with hull-exact on 20,000 circle grasps", "[zw][differential]") {
   const auto seed = fc::test::seed(1);
   INFO("circle grasps, radius 100, mu 1120/6351, seed " << seed << " (override with FC_TEST_SEED)");
-  const Tally t = differential(fc::circle_grasps(20000, seed, 100, q("1120/6351")));
+  const Tally t = differential(fc::circle_grasps(20000, seed, 100, fc::test::q("1120/6351")));
   CHECK(t.force_closure > 2000);
   CHECK(t.force_closure < 18000);
   CHECK(t.disagreements == 0);  // allowed: none (paper Table II; margins >= 1e-7 here)
@@ -284,10 +253,7 @@ TEST_CASE("zw agrees with hull-exact on each grasp family", "[zw][differential]"
   for (const Run& run : runs) {
     const auto seed = fc::test::seed(run.seed);
     INFO("family " << run.name << ", 10,000 grasps, seed " << seed << " (override with FC_TEST_SEED)");
-    fc::GraspGenerator gen(seed);
-    std::vector<Grasp> grasps;
-    for (int i = 0; i < 10000; ++i) grasps.push_back(gen.next(run.family));
-    const Tally t = differential(grasps);
+    const Tally t = differential(fc::test::family_grasps(run.family, 10000, seed));
     INFO(t.disagreements_tolerance_0 << " disagreements with tolerance 0; " << t.co_punctual << " co-punctual");
     CHECK(t.force_closure > 100);
     CHECK(t.force_closure < 9900);
@@ -303,7 +269,7 @@ TEST_CASE("zw: thread safety, workspaces, shapes and bad input", "[zw]") {
   const auto seed = fc::test::seed(21);
   INFO("circle grasps, seed " << seed);
   std::vector<fc::ConeGrasp<double>> grasps;
-  for (const Grasp& g : fc::circle_grasps(2000, seed, 100, q("1120/6351")))
+  for (const Grasp& g : fc::circle_grasps(2000, seed, 100, fc::test::q("1120/6351")))
     grasps.push_back(fc::to_cone_grasp<double>(g));
   std::vector<ZwResult> reference;
   for (const auto& g : grasps) reference.push_back(zw_q_distance(g));
@@ -351,7 +317,7 @@ TEST_CASE("zw: thread safety, workspaces, shapes and bad input", "[zw]") {
   }
 
   SECTION("the number of wrenches may change between calls") {
-    const auto t4 = shifted_ruler(0.5, 0.0, 0.0);
+    const auto t4 = shifted_tetrahedron(0.5, 0.0, 0.0);
     const auto w6 = fc::primitive_wrenches(grasps[0]);
     std::vector<WD> w8(t4.begin(), t4.end());
     w8.insert(w8.end(), t4.begin(), t4.end());
@@ -363,7 +329,7 @@ TEST_CASE("zw: thread safety, workspaces, shapes and bad input", "[zw]") {
   }
 
   SECTION("non-finite wrenches are a library error, not force closure") {
-    auto w = shifted_ruler(0.5, 0.0, 0.0);
+    auto w = shifted_tetrahedron(0.5, 0.0, 0.0);
     w[1].fx = -std::numeric_limits<double>::infinity();
     ZwResult r = zw_q_distance(w.data(), w.size());
     CHECK(r.library_error);

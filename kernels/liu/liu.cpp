@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "kernels/glpk_problem.hpp"
 #include "kernels/glpk_thread_workspace.hpp"
 #include "kernels/lp_support.hpp"
 #include "predicates/sign.hpp"
@@ -18,27 +19,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// One GLPK problem of a fixed shape, rebuilt only when the number of
-// wrenches changes. Everything else (coefficients, objective) is overwritten
-// on each call, which keeps GLPK's row and column storage allocated.
-struct Lp {
-  glp_prob* p = nullptr;
-  std::size_t n = 0;  // number of wrenches it was built for
-  ~Lp() { reset(); }
-  void reset() {
-    if (p) glp_delete_prob(p);
-    p = nullptr;
-    n = 0;
-  }
-};
-
 }  // namespace
 
 struct LiuWorkspace::Impl {
-  Lp dual, primal;
+  GlpkProblem dual, primal;
   std::vector<Wrench<double>> scaled;
-  std::vector<int> ia, ja;
-  std::vector<double> ar;
+  GlpkTriplets matrix;
 };
 
 LiuWorkspace::LiuWorkspace() : impl_(new Impl) {}
@@ -47,10 +33,8 @@ LiuWorkspace::~LiuWorkspace() = default;
 namespace {
 
 // Dual form: columns x1..x3 free, rows i = 1..n: (w_i - P).x <= 1, maximise d.x.
-void build_dual(Lp& lp, std::size_t n) {
-  lp.reset();
-  lp.p = glp_create_prob();
-  lp.n = n;
+void build_dual(GlpkProblem& lp, std::size_t n) {
+  lp.recreate(n);
   glp_set_obj_dir(lp.p, GLP_MAX);
   glp_add_rows(lp.p, static_cast<int>(n));
   glp_add_cols(lp.p, 3);
@@ -60,10 +44,8 @@ void build_dual(Lp& lp, std::size_t n) {
 
 // Primal form: columns lambda_1..lambda_n >= 0 and t free; rows k = 1..3:
 // sum_i lambda_i w_ik + t P_k = P_k, row 4: sum_i lambda_i = 1; maximise t.
-void build_primal(Lp& lp, std::size_t n) {
-  lp.reset();
-  lp.p = glp_create_prob();
-  lp.n = n;
+void build_primal(GlpkProblem& lp, std::size_t n) {
+  lp.recreate(n);
   glp_set_obj_dir(lp.p, GLP_MAX);
   glp_add_rows(lp.p, 4);
   glp_add_cols(lp.p, static_cast<int>(n) + 1);
@@ -106,17 +88,8 @@ LiuResult liu_ray_shoot(const Wrench<double>* w, std::size_t n, const LiuOptions
   for (double& c : P) c /= static_cast<double>(n);
 
   const int N = static_cast<int>(n);
-  std::vector<int>& ia = ws.ia;
-  std::vector<int>& ja = ws.ja;
-  std::vector<double>& ar = ws.ar;
-  ia.assign(1, 0);
-  ja.assign(1, 0);
-  ar.assign(1, 0.0);
-  auto put = [&](int row, int col, double value) {
-    ia.push_back(row);
-    ja.push_back(col);
-    ar.push_back(value);
-  };
+  GlpkTriplets& matrix = ws.matrix;
+  matrix.clear();
 
   glp_prob* p = nullptr;
   if (o.form == LiuForm::Dual) {
@@ -124,9 +97,9 @@ LiuResult liu_ray_shoot(const Wrench<double>* w, std::size_t n, const LiuOptions
     p = ws.dual.p;
     for (int i = 1; i <= N; ++i) {
       const Wrench<double>& wi = v[i - 1];
-      put(i, 1, wi.fx - P[0]);
-      put(i, 2, wi.fy - P[1]);
-      put(i, 3, wi.tau - P[2]);
+      matrix.put(i, 1, wi.fx - P[0]);
+      matrix.put(i, 2, wi.fy - P[1]);
+      matrix.put(i, 3, wi.tau - P[2]);
     }
     for (int k = 0; k < 3; ++k) glp_set_obj_coef(p, k + 1, -P[k]);  // d = O - P
   } else {
@@ -134,17 +107,17 @@ LiuResult liu_ray_shoot(const Wrench<double>* w, std::size_t n, const LiuOptions
     p = ws.primal.p;
     for (int i = 1; i <= N; ++i) {
       const Wrench<double>& wi = v[i - 1];
-      put(1, i, wi.fx);
-      put(2, i, wi.fy);
-      put(3, i, wi.tau);
-      put(4, i, 1.0);
+      matrix.put(1, i, wi.fx);
+      matrix.put(2, i, wi.fy);
+      matrix.put(3, i, wi.tau);
+      matrix.put(4, i, 1.0);
     }
     for (int k = 0; k < 3; ++k) {
-      put(k + 1, N + 1, P[k]);
+      matrix.put(k + 1, N + 1, P[k]);
       glp_set_row_bnds(p, k + 1, GLP_FX, P[k], P[k]);
     }
   }
-  glp_load_matrix(p, static_cast<int>(ar.size()) - 1, ia.data(), ja.data(), ar.data());
+  matrix.load_into(p);
 
   r.glpk_return = run_simplex(p, o.presolve, o.warm_start, o.iteration_limit);
   const bool dual = o.form == LiuForm::Dual;

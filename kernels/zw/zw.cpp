@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "kernels/glpk_problem.hpp"
 #include "kernels/glpk_thread_workspace.hpp"
 #include "kernels/lp_support.hpp"
 #include "predicates/sign.hpp"
@@ -18,34 +19,12 @@ namespace {
 // The ruler: a regular tetrahedron centred at the origin.
 constexpr double kRuler[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
 
-struct Lp {
-  glp_prob* p = nullptr;
-  std::size_t n = 0;  // number of wrenches it was built for
-  ~Lp() { reset(); }
-  void reset() {
-    if (p) glp_delete_prob(p);
-    p = nullptr;
-    n = 0;
-  }
-};
-
 }  // namespace
 
 struct ZwWorkspace::Impl {
-  Lp q_plus, q_minus;
+  GlpkProblem q_plus, q_minus;
   std::vector<Wrench<double>> scaled;
-  std::vector<int> ia, ja;
-  std::vector<double> ar;
-  void clear() {
-    ia.assign(1, 0);
-    ja.assign(1, 0);
-    ar.assign(1, 0.0);
-  }
-  void put(int row, int col, double value) {
-    ia.push_back(row);
-    ja.push_back(col);
-    ar.push_back(value);
-  }
+  GlpkTriplets matrix;
 };
 
 ZwWorkspace::ZwWorkspace() : impl_(new Impl) {}
@@ -56,10 +35,8 @@ namespace {
 // Q+: columns lambda_1..lambda_n, nu_1..nu_4 (all >= 0); rows k = 1..3:
 // sum_i lambda_i w_ik - sum_j nu_j q_jk = 0, row 4: sum_i lambda_i = 1;
 // minimise sum_j nu_j. The ruler part of the matrix never changes.
-void build_q_plus(Lp& lp, std::size_t n) {
-  lp.reset();
-  lp.p = glp_create_prob();
-  lp.n = n;
+void build_q_plus(GlpkProblem& lp, std::size_t n) {
+  lp.recreate(n);
   const int N = static_cast<int>(n);
   glp_set_obj_dir(lp.p, GLP_MIN);
   glp_add_rows(lp.p, 4);
@@ -73,10 +50,8 @@ void build_q_plus(Lp& lp, std::size_t n) {
 // Q-: columns lambda_ij (column j*n + i, i = 1..n, j = 0..3) and s (column
 // 4n + 1), all >= 0; rows 3j + k (k = 1..3): sum_i lambda_ij w_ik - s q_jk = 0,
 // rows 12 + j + 1: sum_i lambda_ij = 1; maximise s.
-void build_q_minus(Lp& lp, std::size_t n) {
-  lp.reset();
-  lp.p = glp_create_prob();
-  lp.n = n;
+void build_q_minus(GlpkProblem& lp, std::size_t n) {
+  lp.recreate(n);
   const int N = static_cast<int>(n);
   glp_set_obj_dir(lp.p, GLP_MAX);
   glp_add_rows(lp.p, 16);
@@ -119,17 +94,17 @@ ZwResult zw_q_distance(const Wrench<double>* w, std::size_t n, const ZwOptions& 
   if (o.run_q_plus) {
     if (ws.q_plus.n != n) build_q_plus(ws.q_plus, n);
     glp_prob* p = ws.q_plus.p;
-    ws.clear();
+    ws.matrix.clear();
     for (int i = 1; i <= N; ++i) {
       const Wrench<double>& wi = v[i - 1];
-      ws.put(1, i, wi.fx);
-      ws.put(2, i, wi.fy);
-      ws.put(3, i, wi.tau);
-      ws.put(4, i, 1.0);
+      ws.matrix.put(1, i, wi.fx);
+      ws.matrix.put(2, i, wi.fy);
+      ws.matrix.put(3, i, wi.tau);
+      ws.matrix.put(4, i, 1.0);
     }
     for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 3; ++k) ws.put(k + 1, N + j + 1, -kRuler[j][k]);
-    glp_load_matrix(p, static_cast<int>(ws.ar.size()) - 1, ws.ia.data(), ws.ja.data(), ws.ar.data());
+      for (int k = 0; k < 3; ++k) ws.matrix.put(k + 1, N + j + 1, -kRuler[j][k]);
+    ws.matrix.load_into(p);
     r.glpk_return = run_simplex(p, o.presolve, o.warm_start, o.iteration_limit);
     r.glpk_status = r.glpk_return == 0 ? glp_get_status(p) : 0;
     if (r.glpk_status != GLP_OPT) {  // feasible and bounded below by 0: anything else is GLPK's failure
@@ -143,19 +118,19 @@ ZwResult zw_q_distance(const Wrench<double>* w, std::size_t n, const ZwOptions& 
 
   if (ws.q_minus.n != n) build_q_minus(ws.q_minus, n);
   glp_prob* p = ws.q_minus.p;
-  ws.clear();
+  ws.matrix.clear();
   for (int j = 0; j < 4; ++j) {
     for (int i = 1; i <= N; ++i) {
       const Wrench<double>& wi = v[i - 1];
       const int col = j * N + i;
-      ws.put(3 * j + 1, col, wi.fx);
-      ws.put(3 * j + 2, col, wi.fy);
-      ws.put(3 * j + 3, col, wi.tau);
-      ws.put(13 + j, col, 1.0);
+      ws.matrix.put(3 * j + 1, col, wi.fx);
+      ws.matrix.put(3 * j + 2, col, wi.fy);
+      ws.matrix.put(3 * j + 3, col, wi.tau);
+      ws.matrix.put(13 + j, col, 1.0);
     }
-    for (int k = 0; k < 3; ++k) ws.put(3 * j + k + 1, 4 * N + 1, -kRuler[j][k]);
+    for (int k = 0; k < 3; ++k) ws.matrix.put(3 * j + k + 1, 4 * N + 1, -kRuler[j][k]);
   }
-  glp_load_matrix(p, static_cast<int>(ws.ar.size()) - 1, ws.ia.data(), ws.ja.data(), ws.ar.data());
+  ws.matrix.load_into(p);
   r.q_minus_run = true;
   r.glpk_return = run_simplex(p, o.presolve, o.warm_start, o.iteration_limit);
   if (r.glpk_return == GLP_ENOPFS && o.presolve) {
