@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "corpus/dyadic.hpp"
 #include "corpus/grasp_families.hpp"
