@@ -196,15 +196,22 @@ std::string header_line(const SampleArgs& s, const char* what) {
          ", n " + std::to_string(s.n) + ", mu " + format_rational(s.mu) + " (" + s.mu.get_str() + ")";
 }
 
-int objects_command(const Args& args) {
+// For a subcommand without options: -1 to go on, else the exit status
+// (--help printed, or an argument refused).
+int no_options(const Args& args, const char* me, const char* help) {
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--help" || args[i] == "-h") {
-      std::fputs(kObjectsHelp, stdout);
+      std::fputs(help, stdout);
       return kExitOk;
     }
-    std::fprintf(stderr, "fcstudy corpus objects: unexpected argument '%s' (see --help)\n", args[i].c_str());
+    std::fprintf(stderr, "%s: unexpected argument '%s' (see --help)\n", me, args[i].c_str());
     return kExitBadInput;
   }
+  return -1;
+}
+
+int objects_command(const Args& args) {
+  if (const int status = no_options(args, "fcstudy corpus objects", kObjectsHelp); status >= 0) return status;
   std::printf("%-16s %9s  %s\n", "name", "diameter", "description");
   for (const TestObject& o : test_objects())
     std::printf("%-16s %9.2f  %s\n", o.name.c_str(), extent(o).diameter, o.description.c_str());
@@ -250,14 +257,7 @@ int triples_command(const Args& args) {
 }
 
 int families_command(const Args& args) {
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--help" || args[i] == "-h") {
-      std::fputs(kFamiliesHelp, stdout);
-      return kExitOk;
-    }
-    std::fprintf(stderr, "fcstudy corpus families: unexpected argument '%s' (see --help)\n", args[i].c_str());
-    return kExitBadInput;
-  }
+  if (const int status = no_options(args, "fcstudy corpus families", kFamiliesHelp); status >= 0) return status;
   for (const FamilyInfo& f : corpus_families()) std::printf("%-11s %s\n", f.name.c_str(), f.stresses.c_str());
   std::printf("%-11s %s\n", "near:K", "as near, every move exactly 2^-K relative (K from 1 to 1000)");
   return kExitOk;

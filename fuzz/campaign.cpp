@@ -4,7 +4,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -27,14 +26,6 @@ const PrecisionChoice kExact{PrecisionChoice::Kind::Exact};
 constexpr std::uint64_t kBatch = 1024;
 constexpr double kCheckpointSeconds = 1.0;
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 bool exists(const std::string& path) {
   std::error_code ec;
   return std::filesystem::exists(path, ec);
@@ -49,8 +40,6 @@ struct Outcome {
   Verdict shrunk_got = Verdict::Undecided;
   bool input_rounding = false;  // double builds: the rounded input's exact verdict already differs
 };
-
-bool disagrees(Verdict got, bool exact) { return got != Verdict::Undecided && got != verdict(exact); }
 
 Outcome test_one(const CampaignConfig& c, const FamilySpec& family, std::uint64_t index) {
   Outcome o;
@@ -84,32 +73,17 @@ Outcome test_one(const CampaignConfig& c, const FamilySpec& family, std::uint64_
   return o;
 }
 
-// Drops the findings past the checkpoint and checks that the rest are
-// exactly the disagreements it counts.
+// Drops the findings past the checkpoint (found again on resume); the rest
+// must be exactly the ones it counts.
 void reconcile_findings(const CampaignState& s, const CampaignFiles& files) {
-  std::map<std::string, std::size_t> slot;
-  for (std::size_t i = 0; i < s.config.families.size(); ++i) slot[s.config.families[i].name()] = i;
-  auto counted = [&](const FindingTag& t) {
-    const auto it = slot.find(t.family);
-    return it != slot.end() && t.index < s.families[it->second].cursor;
-  };
-  for (const std::string* path : {&files.disagreements, &files.shrunk}) {
-    const bool is_disagreements = path == &files.disagreements;
-    std::vector<std::uint64_t> per_family(s.families.size(), 0);
-    std::string kept = findings_header(s.config, is_disagreements ? "disagreements" : "shrunk disagreements");
-    for (const FindingLine& f : read_findings(*path)) {
-      if (!counted(f.tag)) continue;
-      ++per_family[slot[f.tag.family]];
-      kept += f.text + "\n";
+  for (const bool disagreements : {true, false}) {
+    const std::string& path = disagreements ? files.disagreements : files.shrunk;
+    std::vector<FindingLine> counted;
+    for (FindingLine& f : read_findings(path)) {
+      const std::size_t slot = family_slot(s.config, f.tag.family);
+      if (slot < s.families.size() && f.tag.index < s.families[slot].cursor) counted.push_back(std::move(f));
     }
-    for (std::size_t i = 0; i < s.families.size(); ++i) {
-      const std::uint64_t want = is_disagreements ? s.families[i].disagreements : s.families[i].shrunk;
-      if (per_family[i] != want)
-        throw std::runtime_error(*path + " holds " + std::to_string(per_family[i]) + " findings of family " +
-                                 s.config.families[i].name() + " but the checkpoint counts " +
-                                 std::to_string(want) + "; the campaign directory is damaged");
-    }
-    write_file_atomically(*path, kept);
+    write_finding_file(s, disagreements, counted, path, path + " (the campaign directory is damaged)");
   }
 }
 
@@ -126,7 +100,7 @@ CampaignState start_or_resume(const CampaignConfig& config, const CampaignFiles&
     write_file_atomically(files.checkpoint, format_state(s));
     return s;
   }
-  CampaignState s = parse_state(read_file(files.checkpoint), files.checkpoint);
+  CampaignState s = load_checkpoint(files.checkpoint);
   const std::string diff = config.difference(s.config);
   if (!diff.empty())
     throw std::runtime_error(files.checkpoint + " is the checkpoint of another campaign (" + diff +
@@ -162,6 +136,38 @@ CampaignFiles CampaignFiles::in(const std::string& dir, const std::string& check
   f.summary_json = (d / "summary.json").string();
   f.summary_txt = (d / "summary.txt").string();
   return f;
+}
+
+CampaignState load_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + " (is it a campaign directory?)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_state(text.str(), path);
+}
+
+std::size_t family_slot(const CampaignConfig& c, const std::string& family) {
+  for (std::size_t i = 0; i < c.families.size(); ++i)
+    if (c.families[i].name() == family) return i;
+  return c.families.size();
+}
+
+void write_finding_file(const CampaignState& s, bool disagreements, const std::vector<FindingLine>& lines,
+                        const std::string& path, const std::string& source) {
+  std::vector<std::uint64_t> per_family(s.families.size() + 1, 0);  // the last: unknown families
+  for (const FindingLine& l : lines) ++per_family[family_slot(s.config, l.tag.family)];
+  for (std::size_t i = 0; i <= s.families.size(); ++i) {
+    const std::uint64_t want =
+        i == s.families.size() ? 0 : disagreements ? s.families[i].disagreements : s.families[i].shrunk;
+    if (per_family[i] != want)
+      throw std::runtime_error(source + ": " + std::to_string(per_family[i]) + " findings of family " +
+                               (i == s.families.size() ? std::string("(not in the campaign)")
+                                                       : s.config.families[i].name()) +
+                               " where the checkpoint counts " + std::to_string(want));
+  }
+  std::string text = findings_header(s.config, disagreements ? "disagreements" : "shrunk disagreements");
+  for (const FindingLine& l : lines) text += l.text + "\n";
+  write_file_atomically(path, text);
 }
 
 std::string findings_header(const CampaignConfig& c, const char* what) {
@@ -208,14 +214,7 @@ CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& file
       FamilyTally batch;
       for (std::uint64_t i = 0; i < count; ++i) {
         const Outcome& o = outcomes[i];
-        ++batch.tested;
-        batch.exact_force_closure += o.exact;
-        batch.undecided += o.got == Verdict::Undecided;
-        batch.filter.evaluations += o.filter.evaluations;
-        batch.filter.fallbacks += o.filter.fallbacks;
-        if (!o.grasp) continue;
-        ++batch.disagreements;
-        (o.exact ? batch.missed_force_closure : batch.false_force_closure) += 1;
+        if (!batch.count(o.got, o.exact, o.filter)) continue;  // o.grasp is kept exactly for these
         batch.input_rounding += o.input_rounding;
         const char* cause = config.precision.kind != PrecisionChoice::Kind::Double ? ""
                             : o.input_rounding                                    ? "cause=input-rounding"

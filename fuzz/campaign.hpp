@@ -20,8 +20,10 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "fuzz/campaign_state.hpp"
+#include "fuzz/findings_file.hpp"
 
 namespace fc {
 
@@ -57,5 +59,17 @@ void write_summaries(const CampaignState& s, const CampaignFiles& files);
 
 // The first line of both finding files: which build against which reference.
 std::string findings_header(const CampaignConfig& c, const char* what);
+
+// Reads and parses a checkpoint; throws std::runtime_error naming the file.
+CampaignState load_checkpoint(const std::string& path);
+
+// The index of a family (by name) in c.families; c.families.size() if absent.
+std::size_t family_slot(const CampaignConfig& c, const std::string& family);
+
+// Writes the disagreements (or, if !disagreements, the shrunk) file of s from
+// `lines`, which must be, in order, exactly the findings s counts per family;
+// otherwise throws std::runtime_error, its message starting with `source`.
+void write_finding_file(const CampaignState& s, bool disagreements, const std::vector<FindingLine>& lines,
+                        const std::string& path, const std::string& source);
 
 }  // namespace fc

@@ -88,6 +88,18 @@ std::string CampaignConfig::difference(const CampaignConfig& o) const {
   return "";
 }
 
+bool FamilyTally::count(Verdict got, bool exact, const FilterStats& grasp_filter) {
+  ++tested;
+  exact_force_closure += exact;
+  undecided += got == Verdict::Undecided;
+  filter.evaluations += grasp_filter.evaluations;
+  filter.fallbacks += grasp_filter.fallbacks;
+  if (!disagrees(got, exact)) return false;
+  ++disagreements;
+  (exact ? missed_force_closure : false_force_closure) += 1;
+  return true;
+}
+
 FamilyTally& FamilyTally::operator+=(const FamilyTally& o) {
   for (const TallyField& f : kTallyFields) this->*f.member += o.*f.member;
   filter.evaluations += o.filter.evaluations;

@@ -66,6 +66,10 @@ struct CampaignConfig {
   std::string difference(const CampaignConfig& other) const;
 };
 
+// A verdict disagrees with the exact one unless they are equal or the build
+// could not decide (interval's '?').
+inline bool disagrees(Verdict got, bool exact) { return got != Verdict::Undecided && got != verdict(exact); }
+
 struct FamilyTally {
   std::uint64_t cursor = 0;  // next index to test
   std::uint64_t tested = 0;
@@ -80,6 +84,9 @@ struct FamilyTally {
   FilterStats filter;           // filtered builds only
   std::uint64_t shrunk = 0;     // disagreements a simpler grasp was found for
 
+  // Counts one tested grasp (the cursor aside): the build's verdict, the
+  // exact one, and the filter's work on it. True if they disagree.
+  bool count(Verdict got, bool exact, const FilterStats& grasp_filter);
   FamilyTally& operator+=(const FamilyTally& o);
 };
 

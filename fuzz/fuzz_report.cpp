@@ -23,10 +23,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-bool supports(const KernelInfo& k, Kind kind) {
-  return std::find(k.precisions.begin(), k.precisions.end(), kind) != k.precisions.end();
-}
-
 double rate(std::uint64_t part, std::uint64_t whole) {
   return whole ? static_cast<double>(part) / static_cast<double>(whole) : 0;
 }
@@ -73,7 +69,7 @@ FuzzReport run_fuzz_report(const FuzzReportConfig& config,
 
   std::size_t cells_total = 0;
   for (const std::string& k : c.kernels)
-    for (Kind p : c.precisions) cells_total += supports(*find_kernel(k), p) ? r.families.size() : 0;
+    for (Kind p : c.precisions) cells_total += runs_in(*find_kernel(k), p) ? r.families.size() : 0;
   std::size_t cells_done = 0;
   const int threads = resolve_thread_count(c.threads);
   const auto began = Clock::now();
@@ -91,7 +87,7 @@ FuzzReport run_fuzz_report(const FuzzReportConfig& config,
     for (const std::string& kernel : c.kernels) {
       const KernelInfo& info = *find_kernel(kernel);
       for (Kind p : c.precisions) {
-        if (!supports(info, p)) continue;
+        if (!runs_in(info, p)) continue;
         FuzzReportCell cell{kernel, PrecisionChoice{p}, f, {}, 0};
         std::vector<Verdict> got(c.n);
         std::vector<FilterStats> stats(c.n);
@@ -104,25 +100,14 @@ FuzzReport run_fuzz_report(const FuzzReportConfig& config,
         });
         cell.seconds = seconds_since(t0);
         FamilyTally& t = cell.tally;
-        for (std::size_t i = 0; i < c.n; ++i) {
-          ++t.tested;
-          t.exact_force_closure += truth[i];
-          t.filter.evaluations += stats[i].evaluations;
-          t.filter.fallbacks += stats[i].fallbacks;
-          if (got[i] == Verdict::Undecided) {
-            ++t.undecided;
-          } else if (got[i] != verdict(truth[i])) {
-            ++t.disagreements;
-            (truth[i] ? t.missed_force_closure : t.false_force_closure) += 1;
-          }
-        }
+        for (std::size_t i = 0; i < c.n; ++i) t.count(got[i], truth[i], stats[i]);
         t.cursor = c.n;
         by_family.push_back(std::move(cell));
         if (progress) progress(kernel + " " + PrecisionChoice{p}.name() + " " + r.families[f].name(), ++cells_done,
                                cells_total);
       }
       const auto& timed = filter_cost_kernels();
-      if (c.time_filter && supports(info, Kind::Filtered) &&
+      if (c.time_filter && runs_in(info, Kind::Filtered) &&
           std::find(timed.begin(), timed.end(), kernel) != timed.end())
         r.costs.push_back({kernel, f, measure_filter_cost(kernel, grasps)});
     }

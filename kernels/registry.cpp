@@ -1,5 +1,6 @@
 #include "kernels/registry.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <stdexcept>
 
@@ -198,6 +199,17 @@ const KernelInfo* find_kernel(std::string_view name) {
   return nullptr;
 }
 
+std::string kernel_names() {
+  std::string names;
+  for (const KernelInfo& k : kernel_catalog()) names += (names.empty() ? "" : ", ") + k.name;
+  return names;
+}
+
+bool runs_in(const KernelInfo& k, Kind kind) {
+  if (kind == Kind::Mpfr) return k.any_mpfr;
+  return std::find(k.precisions.begin(), k.precisions.end(), kind) != k.precisions.end();
+}
+
 std::string precision_list(const KernelInfo& k) {
   std::string out;
   for (Kind kind : k.precisions) {
@@ -212,14 +224,8 @@ std::string precision_list(const KernelInfo& k) {
 
 Classifier::Classifier(std::string_view kernel, const PrecisionChoice& precision, const KernelOptions& options)
     : info_(find_kernel(kernel)), precision_(precision) {
-  if (!info_) {
-    std::string names;
-    for (const KernelInfo& k : kernel_catalog()) names += (names.empty() ? "" : ", ") + k.name;
-    throw std::invalid_argument("unknown kernel '" + std::string(kernel) + "' (known: " + names + ")");
-  }
-  bool supported = precision.kind == Kind::Mpfr ? info_->any_mpfr : false;
-  for (Kind k : info_->precisions) supported = supported || k == precision.kind;
-  if (!supported)
+  if (!info_) throw std::invalid_argument("unknown kernel '" + std::string(kernel) + "' (known: " + kernel_names() + ")");
+  if (!runs_in(*info_, precision.kind))
     throw std::invalid_argument("kernel '" + info_->name + "' does not run in precision '" + precision.name() +
                                 "' (it supports: " + precision_list(*info_) + ")");
   if (!(options.zc_epsilon > 0))

@@ -45,6 +45,9 @@ struct KernelInfo {
 const std::vector<KernelInfo>& kernel_catalog();
 const KernelInfo* find_kernel(std::string_view name);
 std::string precision_list(const KernelInfo& k);  // "double, interval, ..."
+std::string kernel_names();                       // "ns, ns-hom, ...", catalogue order
+// Whether the kernel has a build in that precision (mpfr:BITS: any_mpfr).
+bool runs_in(const KernelInfo& k, PrecisionChoice::Kind kind);
 
 // Counters a classification run reports with --stats.
 struct ClassifyStats {

@@ -337,11 +337,7 @@ const char* const kLineColours[] = {"#4477aa", "#ee6677", "#228833", "#ccbb44", 
 
 std::string sweep_config_error(const SweepConfig& c) {
   const KernelInfo* k = find_kernel(c.kernel);
-  if (!k) {
-    std::string names;
-    for (const KernelInfo& i : kernel_catalog()) names += (names.empty() ? "" : ", ") + i.name;
-    return "unknown kernel '" + c.kernel + "' (known: " + names + ")";
-  }
+  if (!k) return "unknown kernel '" + c.kernel + "' (known: " + kernel_names() + ")";
   if (!k->any_mpfr)
     return "kernel '" + c.kernel + "' has no MPFR build, so it cannot be swept (kernels with mpfr:BITS: " +
            mpfr_kernels() + ")";

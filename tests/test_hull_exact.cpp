@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "corpus/circle_sampler.hpp"
+#include "corpus/dyadic.hpp"
 #include "corpus/grasp.hpp"
 #include "kernels/cone_grasp.hpp"
 #include "kernels/hull_exact.hpp"
@@ -116,11 +117,6 @@ Grasp rotated(const Grasp& g, const mpq_class& c, const mpq_class& s) {
     y = ny;
   };
   return map_grasp(g, r, r);
-}
-
-mpq_class pow2(int e) {
-  mpq_class r(mpz_class(1) << (e < 0 ? -e : e));
-  return e < 0 ? mpq_class(1 / r) : r;
 }
 
 // ---- the hand-built grasps -------------------------------------------------
@@ -366,9 +362,9 @@ TEST_CASE("hull_exact: verdicts are invariant under exact transformations", "[hu
     }
     CHECK(hull_exact_force_closure(translated(c.g, q("37/3"), q("-11/7"))) == c.fc);
     CHECK(hull_exact_force_closure(translated(c.g, q("-123456789/1024"), q("500000000000000000000"))) == c.fc);
-    CHECK(hull_exact_force_closure(points_scaled(c.g, pow2(600))) == c.fc);
-    CHECK(hull_exact_force_closure(points_scaled(c.g, pow2(-600))) == c.fc);
-    CHECK(hull_exact_force_closure(directions_scaled(c.g, pow2(-600))) == c.fc);
+    CHECK(hull_exact_force_closure(points_scaled(c.g, fc::power_of_two(600))) == c.fc);
+    CHECK(hull_exact_force_closure(points_scaled(c.g, fc::power_of_two(-600))) == c.fc);
+    CHECK(hull_exact_force_closure(directions_scaled(c.g, fc::power_of_two(-600))) == c.fc);
     CHECK(hull_exact_force_closure(directions_scaled(c.g, q("7/3"))) == c.fc);
     CHECK(hull_exact_force_closure(rotated(c.g, q("0"), q("1"))) == c.fc);       // quarter turn
     CHECK(hull_exact_force_closure(rotated(c.g, q("3/5"), q("4/5"))) == c.fc);   // Pythagorean

@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "corpus/dyadic.hpp"
 #include "predicates/number_types.hpp"
 #include "test_support.hpp"
 
@@ -14,12 +15,6 @@ using fc::nearest_double;
 using fc::Rational;
 
 namespace {
-Rational pow2(int e) {
-  Rational r(1);
-  if (e >= 0) mpz_mul_2exp(r.get_num_mpz_t(), r.get_num_mpz_t(), e);
-  else mpz_mul_2exp(r.get_den_mpz_t(), r.get_den_mpz_t(), -e);
-  return r;
-}
 // |d - q| <= |n - q| for both neighbours n of d: d is a nearest double.
 bool is_nearest(double d, const Rational& q) {
   const Rational err = abs(Rational(d) - q);
@@ -33,24 +28,24 @@ TEST_CASE("nearest_double rounds to nearest, ties to even", "[nearest_double]") 
   CHECK(nearest_double(Rational(1, 10)) == 0.1);
   CHECK(nearest_double(Rational(1120, 6351)) == 1120.0 / 6351.0);
   CHECK(nearest_double(Rational(-3, 4)) == -0.75);
-  CHECK(nearest_double(1 + pow2(-53)) == 1.0);                       // tie, to even
-  CHECK(nearest_double(1 + 3 * pow2(-53)) == 1.0 + 0x1p-51);         // tie, to even (up)
-  CHECK(nearest_double(1 + pow2(-53) + pow2(-200)) == 1.0 + 0x1p-52);  // just above the tie
+  CHECK(nearest_double(1 + fc::power_of_two(-53)) == 1.0);                       // tie, to even
+  CHECK(nearest_double(1 + 3 * fc::power_of_two(-53)) == 1.0 + 0x1p-51);         // tie, to even (up)
+  CHECK(nearest_double(1 + fc::power_of_two(-53) + fc::power_of_two(-200)) == 1.0 + 0x1p-52);  // just above the tie
 }
 
 TEST_CASE("nearest_double rounds subnormals once and overflows to infinity", "[nearest_double]") {
   const double tiny = std::numeric_limits<double>::denorm_min();
-  CHECK(nearest_double(pow2(-1074)) == tiny);
-  CHECK(nearest_double(pow2(-1075)) == 0.0);                   // tie between 0 and tiny: even is 0
-  CHECK(nearest_double(pow2(-1075) + pow2(-1200)) == tiny);
-  CHECK(nearest_double(3 * pow2(-1076)) == tiny);
-  CHECK(nearest_double(3 * pow2(-1075)) == 2 * tiny);          // tie between 1 and 2 ulps: even
-  CHECK(nearest_double(pow2(1024)) == INFINITY);
-  CHECK(nearest_double(pow2(1024) - pow2(970)) == INFINITY);   // tie with DBL_MAX: to even
+  CHECK(nearest_double(fc::power_of_two(-1074)) == tiny);
+  CHECK(nearest_double(fc::power_of_two(-1075)) == 0.0);                   // tie between 0 and tiny: even is 0
+  CHECK(nearest_double(fc::power_of_two(-1075) + fc::power_of_two(-1200)) == tiny);
+  CHECK(nearest_double(3 * fc::power_of_two(-1076)) == tiny);
+  CHECK(nearest_double(3 * fc::power_of_two(-1075)) == 2 * tiny);          // tie between 1 and 2 ulps: even
+  CHECK(nearest_double(fc::power_of_two(1024)) == INFINITY);
+  CHECK(nearest_double(fc::power_of_two(1024) - fc::power_of_two(970)) == INFINITY);   // tie with DBL_MAX: to even
   // Above that tie it overflows too; below it, DBL_MAX = 2^1024 - 2^971.
-  CHECK(nearest_double(pow2(1024) - pow2(969)) == INFINITY);
-  CHECK(nearest_double(pow2(1024) - pow2(970) - pow2(900)) == std::numeric_limits<double>::max());
-  CHECK(nearest_double(-pow2(1100)) == -INFINITY);
+  CHECK(nearest_double(fc::power_of_two(1024) - fc::power_of_two(969)) == INFINITY);
+  CHECK(nearest_double(fc::power_of_two(1024) - fc::power_of_two(970) - fc::power_of_two(900)) == std::numeric_limits<double>::max());
+  CHECK(nearest_double(-fc::power_of_two(1100)) == -INFINITY);
 }
 
 TEST_CASE("nearest_double is a nearest double on random rationals", "[nearest_double]") {
@@ -63,7 +58,7 @@ TEST_CASE("nearest_double is a nearest double on random rationals", "[nearest_do
     Rational q(num, den);
     q.canonicalize();
     const int shift = static_cast<int>(rng() % 2300) - 1150;  // across the whole double range
-    q *= pow2(shift);
+    q *= fc::power_of_two(shift);
     const double d = nearest_double(q);
     if (std::isinf(d)) continue;
     INFO("q = " << q);

@@ -10,6 +10,7 @@
 #include <array>
 #include <functional>
 
+#include "corpus/dyadic.hpp"
 #include "corpus/grasp_families.hpp"
 #include "kernels/evaluate.hpp"
 #include "kernels/hull_exact.hpp"
@@ -31,13 +32,6 @@ Grasp transformed(const Grasp& g, const Transform& position, const Transform& di
     position(c.x, c.y);
     direction(c.nx, c.ny);
   }
-  return r;
-}
-
-Rational pow2(int e) {
-  Rational r(1);
-  if (e >= 0) mpz_mul_2exp(r.get_num_mpz_t(), r.get_num_mpz_t(), e);
-  else mpz_mul_2exp(r.get_den_mpz_t(), r.get_den_mpz_t(), -e);
   return r;
 }
 
@@ -105,7 +99,7 @@ TEST_CASE("NS verdict is invariant under power-of-two scaling up to 2^+-600", "[
   for (const Grasp& g : sample(seed, 200)) {
     const bool reference = fc::hull_exact_force_closure(g);
     for (int e : {-600, -300, -1, 1, 300, 600}) {
-      const Rational s = pow2(e), sn = pow2(-e / 3);
+      const Rational s = fc::power_of_two(e), sn = fc::power_of_two(-e / 3);
       const Grasp t = transformed(
           g, [&](Rational& x, Rational& y) { x *= s; y *= s; }, [&](Rational& x, Rational& y) { x *= sn; y *= sn; });
       INFO("scale 2^" << e);
@@ -137,7 +131,7 @@ TEST_CASE("filtered NS stays exact when positions leave double's range", "[ns][i
     const bool reference = fc::hull_exact_force_closure(g);
     force_closure += reference;
     for (int e : {-1200, -1080, 1030, 1200}) {
-      const Rational s = pow2(e);
+      const Rational s = fc::power_of_two(e);
       const Grasp t = transformed(g, [&](Rational& x, Rational& y) { x *= s; y *= s; }, [](Rational&, Rational&) {});
       INFO("positions times 2^" << e);
       REQUIRE(fc::evaluate<fc::precision::Filtered>(fc::NsHomogeneousKernel{}, t) == fc::verdict(reference));

@@ -14,6 +14,7 @@
 #include <random>
 #include <string>
 
+#include "corpus/dyadic.hpp"
 #include "corpus/rational_text.hpp"
 
 using Catch::Matchers::Contains;
@@ -40,13 +41,6 @@ std::string rejection(const std::string& token) {
   REQUIRE_FALSE(q.has_value());
   REQUIRE_FALSE(why.empty());
   return why;
-}
-
-mpq_class pow2(long e) {
-  mpq_class q(1);
-  if (e >= 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
-  else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
-  return q;
 }
 
 mpz_class pow10(unsigned long e) {
@@ -135,9 +129,9 @@ TEST_CASE("parse_rational reads C99 hexfloats exactly", "[rational_text]") {
   CHECK(must_parse("0x1.8") == gmp("3/2"));
   CHECK(must_parse("0x1e5") == 485);  // e is a hex digit, not an exponent
   CHECK(must_parse("0xAbC.dp+4") == gmp("43981"));
-  CHECK(must_parse("0x1p-1100") == pow2(-1100));
-  CHECK(must_parse("0x1p+700") == pow2(700));
-  CHECK(must_parse("0x0.0000000000001p-1022") == pow2(-1074));  // %a of the least subnormal
+  CHECK(must_parse("0x1p-1100") == fc::power_of_two(-1100));
+  CHECK(must_parse("0x1p+700") == fc::power_of_two(700));
+  CHECK(must_parse("0x0.0000000000001p-1022") == fc::power_of_two(-1074));  // %a of the least subnormal
 }
 
 TEST_CASE("parse_rational rejects bad tokens with a reason", "[rational_text]") {
@@ -208,19 +202,19 @@ TEST_CASE("format_rational picks integer, hexfloat or p/q", "[rational_text]") {
   CHECK(fc::format_rational(gmp("3/2")) == "0x1.8p+0");
   CHECK(fc::format_rational(gmp("1/3")) == "1/3");
   CHECK(fc::format_rational(gmp("-1120/6351")) == "-1120/6351");
-  CHECK(fc::format_rational(pow2(-1100)) == "0x1p-1100");
-  CHECK(fc::format_rational(pow2(-1100) * 3) == "0x1.8p-1099");
+  CHECK(fc::format_rational(fc::power_of_two(-1100)) == "0x1p-1100");
+  CHECK(fc::format_rational(fc::power_of_two(-1100) * 3) == "0x1.8p-1099");
   // Leading zeros after the point are kept: 1 + 2^-8 is 0x1.01p+0.
-  CHECK(fc::format_rational(1 + pow2(-8)) == "0x1.01p+0");
+  CHECK(fc::format_rational(1 + fc::power_of_two(-8)) == "0x1.01p+0");
   CHECK(fc::format_rational(mpq_class(1) / 10) == "1/10");
 }
 
 TEST_CASE("format_rational round-trips fixed values", "[rational_text]") {
   std::vector<mpq_class> values = {
-      0, 1, -1, gmp("1/3"), gmp("-1/3"), gmp("1120/6351"), gmp("-7/8"), pow2(-1100), pow2(700),
-      -pow2(-1100), pow2(-1074), pow2(-1075), pow2(1024), pow2(700) + pow2(-5),
+      0, 1, -1, gmp("1/3"), gmp("-1/3"), gmp("1120/6351"), gmp("-7/8"), fc::power_of_two(-1100), fc::power_of_two(700),
+      -fc::power_of_two(-1100), fc::power_of_two(-1074), fc::power_of_two(-1075), fc::power_of_two(1024), fc::power_of_two(700) + fc::power_of_two(-5),
       mpq_class(pow10(400)), ratio(1, pow10(400)), mpq_class(0.1),
-      mpq_class(1) - pow2(-200), gmp("123456789123456789123456789/1024")};
+      mpq_class(1) - fc::power_of_two(-200), gmp("123456789123456789123456789/1024")};
   for (const mpq_class& q : values) {
     const std::string text = fc::format_rational(q);
     INFO("value " << q << " formatted as " << text);
@@ -239,7 +233,7 @@ TEST_CASE("format_rational round-trips seeded random rationals", "[rational_text
     if (kind == 0) {  // general
       q = ratio(random_bits(rng, bits(rng)), random_bits(rng, bits(rng)) + 1);
     } else if (kind == 1) {  // dyadic: odd / 2^k, huge and tiny
-      q = mpq_class(2 * random_bits(rng, bits(rng)) + 1) * pow2(-static_cast<long>(shift(rng)));
+      q = mpq_class(2 * random_bits(rng, bits(rng)) + 1) * fc::power_of_two(-static_cast<long>(shift(rng)));
     } else {  // integer
       q = random_bits(rng, bits(rng));
     }
