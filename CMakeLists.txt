@@ -23,6 +23,7 @@ pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 find_package(OpenMP REQUIRED)  # the study runs its triples on every core
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # GLPK ships no CMake or pkg-config file on Debian: find it by hand.
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
@@ -34,34 +35,52 @@ string(TOUPPER "${FC_DEFAULT_PRECISION}" FC_DEFAULT_PRECISION_UPPER)
 include(GNUInstallDirs)
 configure_file(predicates/config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/predicates/config.hpp @ONLY)
 
-# Every .cpp of the library's folders belongs to the library (one concept a
-# file, so files come and go with the concepts); CONFIGURE_DEPENDS re-globs.
-file(GLOB FC_LIBRARY_SOURCES CONFIGURE_DEPENDS
-  predicates/*.cpp corpus/*.cpp kernels/*.cpp kernels/*/*.cpp fuzz/*.cpp reports/*.cpp)
-add_library(fc STATIC ${FC_LIBRARY_SOURCES})
+# The top-level folders are the layers, and each is a library whose links
+# are exactly the edges the architecture allows (README, "Layout"):
+#
+#   support      neutral helpers: parallel loop, SVG, text formats, CSV,
+#                durable files, output directories, triple numbering
+#   predicates   number types, precision policies, orientation
+#   corpus       -> predicates, support
+#   kernels      -> corpus, predicates
+#   fuzz         -> kernels, support
+#   reports      -> kernels, support
+#   cli          -> fuzz, reports (the executable)
+#
+# A layer sees only the headers of the layers it links: each gets an include
+# root of its own (build/layers/<name>/) holding one link, <name> -> the
+# source folder, and a sideways or upward include (fuzz/ including reports/,
+# say) fails to compile. The test `layers_enforced` checks that it does.
+include(cmake/FcLayers.cmake)
+fc_layer(support DEPS OpenMP::OpenMP_CXX)
+fc_layer(predicates DEPS CGAL::CGAL PkgConfig::GMP PkgConfig::MPFR Eigen3::Eigen)
+target_include_directories(fc_predicates PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+fc_layer(corpus DEPS fc_predicates fc_support)
+fc_layer(kernels DEPS fc_corpus fc_predicates Qhull::qhull_r PkgConfig::CCD ${GLPK_LIBRARY})
+target_include_directories(fc_kernels PRIVATE ${GLPK_INCLUDE_DIR})
+fc_layer(fuzz DEPS fc_kernels fc_support EXCLUDE harnesses)
+fc_layer(reports DEPS fc_kernels fc_support)
+
+# `fc`: the whole library, as another project links it (fcstudy::fc).
+add_library(fc INTERFACE)
 add_library(fcstudy::fc ALIAS fc)
-target_include_directories(fc PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+target_link_libraries(fc INTERFACE fc_reports fc_fuzz fc_kernels fc_corpus fc_predicates fc_support)
+target_include_directories(fc INTERFACE
   # Users write #include <fcstudy/kernels/force_closure.hpp>; the headers
   # include each other as "kernels/...", hence both directories.
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fcstudy>)
-target_include_directories(fc PRIVATE ${GLPK_INCLUDE_DIR})
-target_link_libraries(fc PUBLIC CGAL::CGAL PkgConfig::GMP PkgConfig::MPFR Qhull::qhull_r PkgConfig::CCD
-                      ${GLPK_LIBRARY} OpenMP::OpenMP_CXX)
-# Results must not depend on the compiler's FMA choices; CGAL's intervals need
-# GCC to respect the rounding mode they set.
-target_compile_options(fc PUBLIC -ffp-contract=off
-  $<$<CXX_COMPILER_ID:GNU>:-frounding-math>)
 
 file(GLOB FC_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(fcstudy ${FC_CLI_SOURCES})
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/layers/cli)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/cli ${PROJECT_BINARY_DIR}/layers/cli/cli SYMBOLIC)
+target_include_directories(fcstudy PRIVATE ${PROJECT_BINARY_DIR}/layers/cli)
 target_link_libraries(fcstudy PRIVATE fc)
 
-install(TARGETS fc EXPORT fcstudyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS fc ${FC_LAYER_TARGETS} EXPORT fcstudyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fcstudy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY predicates kernels corpus reports DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fcstudy
+install(DIRECTORY support predicates corpus kernels fuzz reports DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fcstudy
         FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/predicates/config.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fcstudy/predicates)

@@ -1,5 +1,5 @@
 // fcstudy sweep: one kernel under MPFR at every precision of a range, its
-// error rate against the exact verdict per corpus family (issue 5). The work
+// error rate against the exact verdict per corpus family. The work
 // and the writers are reports/precision_sweep; this file parses options.
 #include <cstdio>
 #include <cstdlib>

@@ -1,5 +1,5 @@
 // A planar three-contact grasp exactly as a corpus file states it. Every
-// number is an exact rational (DESIGN.md, "Meaning of an input"); kernels
+// number is an exact rational (docs/input.md, "Planar grasps"); kernels
 // never see this type directly but a ConeGrasp<NT> made from it
 // (kernels/cone_grasp.hpp), which is where rounding to a number type happens.
 #pragma once

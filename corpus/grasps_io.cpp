@@ -320,7 +320,7 @@ void write_grasp_line(std::ostream& out, const Grasp& g) {
   const bool shared_mu = all_normal && g.contacts[0].mu == g.contacts[1].mu &&
                          g.contacts[0].mu == g.contacts[2].mu;
 
-  // Groups are separated by two spaces, as DESIGN.md lays the line out.
+  // Groups are separated by two spaces, as docs/input.md lays the line out.
   std::vector<std::string> groups;
   if (!shared_mu) groups.push_back(all_normal ? "mus" : "cone");
   for (const Contact& c : g.contacts) {

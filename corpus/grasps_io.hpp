@@ -1,5 +1,5 @@
-// Reading and writing `.grasps` corpus files (DESIGN.md, "The .grasps
-// format"). One grasp a line; `#` starts a comment to the end of the line;
+// Reading and writing `.grasps` corpus files (docs/input.md, "Planar
+// grasps"). One grasp a line; `#` starts a comment to the end of the line;
 // blank and comment-only lines are ignored; tokens are separated by spaces or
 // tabs; a line may end in CRLF; a UTF-8 byte order mark at the very start of a
 // file is skipped. Every number is read exactly (corpus/rational_text.hpp).

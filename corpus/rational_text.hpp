@@ -1,5 +1,5 @@
-// Exact text form of one number of a corpus file (DESIGN.md, "Meaning of an
-// input"): every token denotes an exact rational, so parsing never goes
+// Exact text form of one number of a corpus file (docs/input.md,
+// "Numbers"): every token denotes an exact rational, so parsing never goes
 // through a double, and formatting is lossless so a corpus written by a
 // generator reads back to the very grasp it generated.
 #pragma once

@@ -359,10 +359,6 @@ std::vector<Contact> sample_contacts(const TestObject& object, int n, std::uint6
   return contacts_at(object, sample_parameters(object, n, seed, stats), mu);
 }
 
-std::size_t triple_count(std::size_t n) {
-  return n < 3 ? 0 : n * (n - 1) / 2 * (n - 2) / 3;
-}
-
 std::vector<Grasp> all_triples(const std::vector<Contact>& contacts) {
   // Sized up front and filled by copy-assignment: about twice as fast as
   // building each Grasp and moving it in (every Contact holds nine mpq).
@@ -375,6 +371,12 @@ std::vector<Grasp> all_triples(const std::vector<Contact>& contacts) {
     g[2] = contacts[k];
   });
   return out;
+}
+
+Grasp triple_grasp(const std::vector<Contact>& contacts, std::size_t i, std::size_t j, std::size_t k) {
+  Grasp g;
+  g.contacts = {contacts.at(i), contacts.at(j), contacts.at(k)};
+  return g;
 }
 
 std::vector<std::pair<double, double>> outline(const TestObject& object, int n) {

@@ -58,6 +58,7 @@
 #include <vector>
 
 #include "corpus/grasp.hpp"
+#include "support/triples.hpp"
 
 namespace fc {
 
@@ -139,24 +140,15 @@ std::vector<Contact> sample_contacts(const TestObject& object, int n, std::uint6
 std::vector<Contact> contacts_at(const TestObject& object, const std::vector<mpq_class>& ts,
                                  const mpq_class& mu);
 
-// C(n, 3), the number of three-contact grasps of n contacts.
-std::size_t triple_count(std::size_t n);
-
-// Calls f(i, j, k) for every i < j < k < n in lexicographic order: the
-// streaming form of all_triples, for callers that cannot hold them all.
-template <class F>
-void for_each_triple(std::size_t n, F&& f) {
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      for (std::size_t k = j + 1; k < n; ++k) f(i, j, k);
-}
-
 // Every grasp (contacts[i], contacts[j], contacts[k]), i < j < k, in
 // lexicographic order, contact order i, j, k, no expected verdict. Costly:
 // 200 contacts give 1,313,400 grasps, 35 million mpq_class, about 3 GB and
 // several seconds to build (and to free); prefer for_each_triple over the
 // contacts where that matters.
 std::vector<Grasp> all_triples(const std::vector<Contact>& contacts);
+
+// The grasp (contacts[i], contacts[j], contacts[k]); throws std::out_of_range.
+Grasp triple_grasp(const std::vector<Contact>& contacts, std::size_t i, std::size_t j, std::size_t k);
 
 // For figures. A closed polyline (the last point joins the first): for a
 // polygon its vertices, for a curve p(j/n) for j = 0..n-1, in doubles.

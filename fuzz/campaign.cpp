@@ -9,11 +9,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "corpus/durable_file.hpp"
+#include "support/durable_file.hpp"
 #include "fuzz/findings_file.hpp"
 #include "fuzz/shrink.hpp"
-#include "reports/parallel.hpp"
-#include "reports/study.hpp"
+#include "support/parallel.hpp"
+#include "kernels/error_cause.hpp"
 
 namespace fc {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "corpus/durable_file.hpp"
+#include "support/durable_file.hpp"
 #include "fuzz/findings_file.hpp"
 
 namespace fc {

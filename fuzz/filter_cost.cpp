@@ -1,7 +1,6 @@
 #include "fuzz/filter_cost.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <stdexcept>
 
@@ -9,6 +8,7 @@
 #include "kernels/gjk/gjk.hpp"
 #include "kernels/llc/llc.hpp"
 #include "kernels/ns/ns.hpp"
+#include "support/timing.hpp"
 
 namespace fc {
 
@@ -17,15 +17,8 @@ namespace {
 // Best of three passes of `pass`, in ns per grasp.
 template <class Pass>
 double best_ns(std::size_t n, Pass&& pass) {
-  double best = 0;
-  volatile std::size_t sink = 0;  // keeps the verdicts, and so the work, alive
-  for (int round = 0; round < 3; ++round) {
-    const auto t0 = std::chrono::steady_clock::now();
-    sink = sink + pass();
-    const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
-    if (round == 0 || ns < best) best = ns;
-  }
-  return n ? best / static_cast<double>(n) : 0;
+  const double best = best_of(3, pass).best_seconds;
+  return n ? best * 1e9 / static_cast<double>(n) : 0;
 }
 
 template <class Kernel>

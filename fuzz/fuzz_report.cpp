@@ -10,9 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "corpus/durable_file.hpp"
-#include "reports/parallel.hpp"
-#include "reports/svg.hpp"
+#include "support/durable_file.hpp"
+#include "support/parallel.hpp"
+#include "support/svg.hpp"
 
 namespace fc {
 

@@ -2,7 +2,7 @@
 // directions of its friction cone, in the number type NT of the build.
 //
 // The input numbers (point, normal, mu, or the edges of a cone-form contact)
-// are rounded to NT first, exactly as DESIGN.md says a build sees its input;
+// are rounded to NT first, exactly as docs/input.md says a build sees its input;
 // the edges n ± mu*rot90(n) are then computed in NT, so a double build's
 // rounding of that step is part of its arithmetic, as in the paper's code.
 #pragma once

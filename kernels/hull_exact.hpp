@@ -4,7 +4,7 @@
 // code with the others (it depends only on the wrenches, computed exactly),
 // so that it can serve as the independent truth of every differential test.
 //
-// Meaning (DESIGN.md): force closure iff the wrenches positively span R^3,
+// Meaning (docs/input.md): force closure iff the wrenches positively span R^3,
 // i.e. the origin is strictly inside their convex hull. A hull of lower
 // dimension, or an origin on the hull's boundary, is NOT force closure.
 #pragma once

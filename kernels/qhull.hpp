@@ -25,7 +25,7 @@
 // force closure iff every offset < 0 (origin strictly inside). GraspIt's own
 // test (GWS::computeHyperplaneMetrics) only rejects offset > 0, so it calls
 // an origin exactly on a facet force closure; we use the strict test, which
-// is the meaning of force closure (DESIGN.md). The two differ only when an
+// is the meaning of force closure (docs/input.md). The two differ only when an
 // offset is exactly 0.0.
 //
 // Each call owns its qhT (no global state): callable repeatedly and from

@@ -9,6 +9,7 @@
 
 #include "corpus/test_objects.hpp"
 #include "kernels/cone_grasp.hpp"
+#include "kernels/error_cause.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/ns/ns.hpp"
 #include "reports/study_output.hpp"

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "reports/study.hpp"
-#include "reports/svg.hpp"
+#include "support/svg.hpp"
 
 namespace fc {
 

@@ -12,8 +12,8 @@
 #include <stdexcept>
 
 #include "kernels/registry.hpp"
-#include "reports/parallel.hpp"
-#include "reports/text_formats.hpp"
+#include "support/parallel.hpp"
+#include "support/text_formats.hpp"
 
 namespace fc {
 

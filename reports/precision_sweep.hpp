@@ -1,4 +1,4 @@
-// The precision sweep (`fcstudy sweep`, issue 5): one kernel under MPFR at
+// The precision sweep (`fcstudy sweep`): one kernel under MPFR at
 // each precision of a range, against the exact verdict, on corpus families.
 // Its question is how the error rate depends on the number of bits, which
 // has an answer only where the degeneracy has a size: near:K moves every
@@ -23,7 +23,7 @@
 
 #include "corpus/degenerate_corpus.hpp"
 #include "corpus/grasp.hpp"
-#include "reports/svg.hpp"
+#include "support/svg.hpp"
 
 namespace fc {
 

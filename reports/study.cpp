@@ -10,10 +10,12 @@
 #include <stdexcept>
 
 #include "corpus/test_objects.hpp"
+#include "corpus/input_rounding.hpp"
+#include "kernels/error_cause.hpp"
 #include "kernels/cone_grasp.hpp"
 #include "kernels/hull_exact.hpp"
 #include "predicates/number_types.hpp"
-#include "reports/parallel.hpp"
+#include "support/parallel.hpp"
 #include "reports/verdict_cache.hpp"
 
 namespace fc {
@@ -30,14 +32,6 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-std::uint64_t choose2(std::uint64_t m) { return m < 2 ? 0 : m * (m - 1) / 2; }
-std::uint64_t choose3(std::uint64_t m) { return triple_count(static_cast<std::size_t>(m)); }
-
-mpq_class rounded(const mpq_class& q) {
-  const double d = nearest_double(q);
-  if (!std::isfinite(d)) throw std::domain_error("rounded_grasp: a number is out of the range of double");
-  return mpq_class(d);
-}
 
 // Everything one contact set needs, shared by the phases of a case.
 struct CaseRun {
@@ -372,7 +366,6 @@ StudyResult run_study(const StudyOptions& options, const StudyCallbacks& callbac
 
   StudyResult result;
   result.threads = resolve_thread_count(options.threads);
-  result.openmp = parallel_uses_openmp();
   result.n = options.contact_sets.empty() ? options.n : static_cast<int>(sets.front().contacts.size());
   result.seed = options.contact_sets.empty() ? options.seed : sets.front().seed;
   for (const StudyKernel& k : kernels) result.kernel_names.push_back(k.name);
@@ -406,54 +399,6 @@ StudyResult run_study(const StudyOptions& options, const StudyCallbacks& callbac
   }
   result.wall_s = seconds_since(t0);
   return result;
-}
-
-std::uint64_t triple_index(std::size_t n, std::size_t i, std::size_t j, std::size_t k) {
-  return choose3(n) - choose3(n - i) + choose2(n - 1 - i) - choose2(n - j) + (k - j - 1);
-}
-
-std::array<std::size_t, 3> triple_at(std::size_t n, std::uint64_t index) {
-  if (index >= choose3(n)) throw std::out_of_range("triple_at: index beyond C(n, 3)");
-  std::size_t i = 0;
-  while (index >= choose2(n - 1 - i)) index -= choose2(n - 1 - i), ++i;
-  std::size_t j = i + 1;
-  while (index >= n - 1 - j) index -= n - 1 - j, ++j;
-  return {i, j, static_cast<std::size_t>(j + 1 + index)};
-}
-
-Grasp triple_grasp(const std::vector<Contact>& contacts, std::size_t i, std::size_t j, std::size_t k) {
-  Grasp g;
-  g.contacts = {contacts.at(i), contacts.at(j), contacts.at(k)};
-  return g;
-}
-
-Contact rounded_contact(const Contact& c) {
-  Contact r = c;
-  r.x = rounded(c.x);
-  r.y = rounded(c.y);
-  if (c.form == Contact::Form::Normal) {
-    r.nx = rounded(c.nx);
-    r.ny = rounded(c.ny);
-    r.mu = rounded(c.mu);
-  } else {
-    r.lx = rounded(c.lx);
-    r.ly = rounded(c.ly);
-    r.rx = rounded(c.rx);
-    r.ry = rounded(c.ry);
-  }
-  return r;
-}
-
-Grasp rounded_grasp(const Grasp& g) {
-  Grasp r;
-  for (int i = 0; i < 3; ++i) r.contacts[i] = rounded_contact(g.contacts[i]);
-  r.expected = g.expected;
-  return r;
-}
-
-ErrorCause error_cause(const Grasp& g, bool exact_verdict) {
-  return hull_exact_force_closure(rounded_grasp(g)) != exact_verdict ? ErrorCause::InputRounding
-                                                                      : ErrorCause::Arithmetic;
 }
 
 }  // namespace fc

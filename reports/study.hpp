@@ -144,7 +144,6 @@ struct StudyResult {
   std::vector<CaseResult> cases;  // objects x mus, object-major
   StudyCounters counters;
   int threads = 1;
-  bool openmp = false;
   int n = 0;
   std::uint64_t seed = 0;
   double wall_s = 0;
@@ -162,20 +161,5 @@ StudyResult run_study(const StudyOptions& options, const StudyCallbacks& callbac
 
 // The contact sets run_study would use for `options`.
 std::vector<ContactSet> study_contact_sets(const StudyOptions& options);
-
-// Triple numbering: lexicographic (i, j, k), i < j < k < n, from 0.
-std::uint64_t triple_index(std::size_t n, std::size_t i, std::size_t j, std::size_t k);
-std::array<std::size_t, 3> triple_at(std::size_t n, std::uint64_t index);
-
-Grasp triple_grasp(const std::vector<Contact>& contacts, std::size_t i, std::size_t j, std::size_t k);
-
-// Every number of the grasp rounded to the nearest double, then exactly.
-Contact rounded_contact(const Contact& c);
-Grasp rounded_grasp(const Grasp& g);
-
-enum class ErrorCause { InputRounding, Arithmetic };
-// For a triple a double kernel got wrong: InputRounding iff the exact verdict
-// of rounded_grasp(g) already differs from `exact_verdict` (the truth).
-ErrorCause error_cause(const Grasp& g, bool exact_verdict);
 
 }  // namespace fc

@@ -14,7 +14,7 @@
 #include "corpus/test_objects.hpp"
 #include "reports/figures.hpp"
 #include "reports/paper_tables.hpp"
-#include "reports/text_formats.hpp"
+#include "support/text_formats.hpp"
 
 namespace fc {
 
@@ -145,7 +145,7 @@ void write_markdown_tables(std::ostream& out, const StudyResult& r) {
   out << "# fcstudy reproduce: results\n\n";
   out << "Contacts per object: " << r.n << " (C(" << r.n << ", 3) = " << thousands(triple_count(r.n))
       << " triples), seed " << r.seed << ", " << r.threads << " thread" << (r.threads == 1 ? "" : "s") << " ("
-      << (r.openmp ? "OpenMP" : "std::thread") << "). Kernels in double; errors are disagreements with the exact "
+      << "OpenMP" << "). Kernels in double; errors are disagreements with the exact "
       << "reference (hull-exact on the exact grasp).\n\n";
   for (const mpq_class& mu : r.mus()) {
     const auto cs = cases_of(r, mu);
@@ -261,7 +261,7 @@ void write_csv(std::ostream& out, const StudyResult& r) {
 
 void write_json(std::ostream& out, const StudyResult& r) {
   out << "{\n  \"study\": {\"n\": " << r.n << ", \"seed\": " << r.seed << ", \"threads\": " << r.threads
-      << ", \"parallel\": " << json_string(r.openmp ? "openmp" : "std::thread")
+      << ", \"parallel\": " << json_string("openmp")
       << ", \"wall_s\": " << json_number(r.wall_s) << ",\n    \"kernels\": [";
   for (std::size_t i = 0; i < r.kernel_names.size(); ++i) out << (i ? ", " : "") << json_string(r.kernel_names[i]);
   out << "],\n    \"mus\": [";

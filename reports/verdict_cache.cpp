@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "corpus/durable_file.hpp"
+#include "support/durable_file.hpp"
 #include "corpus/rational_text.hpp"
 #include "corpus/test_objects.hpp"
 

@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "corpus/test_objects.hpp"
+#include "corpus/input_rounding.hpp"
+#include "kernels/error_cause.hpp"
 #include "kernels/evaluate.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/ns/ns.hpp"

@@ -13,7 +13,7 @@
 #include "corpus/test_objects.hpp"
 #include "reports/figures.hpp"
 #include "reports/study.hpp"
-#include "reports/svg.hpp"
+#include "support/svg.hpp"
 #include "test_support.hpp"
 
 namespace {

@@ -258,7 +258,7 @@ inline DecodedGraspLine decode_grasp_line(const std::uint8_t* data, std::size_t 
   return out;
 }
 
-// The input rules of DESIGN.md, restated here independently of the reader:
+// The input rules of docs/input.md, restated here independently of the reader:
 // every number finite, every normal nonzero, every mu > 0, every cone edge
 // nonzero and no cone with edges in exactly opposite directions. The harness
 // requires the reader to accept the line exactly when this holds.

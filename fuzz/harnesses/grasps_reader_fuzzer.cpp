@@ -1,5 +1,5 @@
-// libFuzzer harness: the `.grasps` reader never crashes and rejects cleanly
-// (issue 5). The bytes are a whole file, read by read_grasps, and each of its
+// libFuzzer harness: the `.grasps` reader never crashes and rejects cleanly.
+// The bytes are a whole file, read by read_grasps, and each of its
 // lines is also given to parse_grasp_line. Required, beyond no crash and no
 // undefined behaviour:
 //

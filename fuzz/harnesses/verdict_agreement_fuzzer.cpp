@@ -1,5 +1,5 @@
 // libFuzzer harness: the precision policies agree on every grasp the bytes
-// can state (issue 5). The bytes become a `.grasps` line
+// can state. The bytes become a `.grasps` line
 // (grasp_line_from_bytes.hpp) that goes through the reader, so non-finite
 // numbers and invalid contacts are turned away exactly as in a corpus file;
 // on every grasp the reader accepts, for each of ns, ns-hom, bm, llc, gjk:

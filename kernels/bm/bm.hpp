@@ -66,7 +66,7 @@
 // or an exact rerun (filtered).
 //
 // What it cannot distinguish: nothing, in exact arithmetic (boundary grasps
-// are not force closure, as DESIGN.md requires). In double the divisions and
+// are not force closure, as docs/input.md requires). In double the divisions and
 // the centroid round, so grasps close to the boundary can flip.
 //
 // Number types: double (the paper's build), fc::Interval, fc::BoundedDouble

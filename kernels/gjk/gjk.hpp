@@ -27,7 +27,7 @@
 // What it cannot distinguish. The early-out is the strict test v.w > 0, so
 // an origin ON the hull's boundary (on a facet or edge, or inside a hull of
 // lower dimension) is never separated: the iteration runs until v = 0 and
-// reports FC. The force-closure meaning (DESIGN.md) calls those grasps NOT
+// reports FC. The force-closure meaning (docs/input.md) calls those grasps NOT
 // FC; the exact instantiation of this kernel therefore answers "origin in
 // the CLOSED hull", which differs from hull-exact exactly on boundary
 // grasps (tests/test_gjk.cpp builds some and checks that it says FC).

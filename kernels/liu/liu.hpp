@@ -25,7 +25,7 @@
 // invariant under scaling of the wrenches, so the margin is relative. A t*
 // within the margin of 1 (the origin on the hull's boundary, up to GLPK's
 // arithmetic) counts as NOT force closure, as the boundary does by definition
-// (DESIGN.md); the price is that a force-closure grasp whose origin lies
+// (docs/input.md); the price is that a force-closure grasp whose origin lies
 // within a relative 1e-9 of the boundary is called not force closure. The
 // value comes from measurements (20,000 grasps of each fc::GraspFamily,
 // 100,000 circle grasps): on exact boundary grasps GLPK's |t* - 1| stayed

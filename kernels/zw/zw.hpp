@@ -37,7 +37,7 @@
 // below 3e-15, while the smallest Q-/W of a force-closure grasp was 2.7e-6
 // (zero-torque family), 4.6e-6 (generic) and 3.1e-6 (circle). A grasp whose
 // Q- is within tolerance * W of zero is called not force closure, as the
-// boundary itself is (DESIGN.md). tolerance = 0 leaves the boundary to
+// boundary itself is (docs/input.md). tolerance = 0 leaves the boundary to
 // GLPK's rounding.
 //
 // What it cannot distinguish: nothing in exact arithmetic (a flat hull has

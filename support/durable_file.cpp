@@ -1,4 +1,4 @@
-#include "corpus/durable_file.hpp"
+#include "support/durable_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

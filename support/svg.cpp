@@ -1,4 +1,4 @@
-#include "reports/svg.hpp"
+#include "support/svg.hpp"
 
 #include <cmath>
 #include <cstdio>
