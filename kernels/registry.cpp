@@ -115,7 +115,7 @@ const std::vector<Entry>& entries() {
         run_double<NsKernel>},
        [](const PrecisionChoice& p, const KernelOptions&) { return bind_policy<NsKernel>(p); }},
       {{"ns-hom", "NS division-free: homogeneous dual points, every sign a polynomial's",
-        "Paper Sec. 3, homogeneous variant (ours; README, "Kernels")", kAllPrecisions, true, "",
+        "Paper Sec. 3, homogeneous variant (ours; the README, Kernels)", kAllPrecisions, true, "",
         run_double<NsHomogeneousKernel>},
        [](const PrecisionChoice& p, const KernelOptions&) { return bind_policy<NsHomogeneousKernel>(p); }},
       {{"bm", "Brost-Mason, straightforward: 12 dual points, two Graham-scan hulls, interiors intersected",

@@ -19,3 +19,6 @@ add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_
          ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME cli_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_test.sh $<TARGET_FILE:fcstudy>)
 add_subdirectory(layers)
+# House rules: no source cites a document the repository lacks; no library
+# file over about 600 lines.
+add_test(NAME house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_test.sh ${CMAKE_SOURCE_DIR})
