@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   catch2 libqhull-dev libccd-dev libglpk-dev
-  libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev
   clang-14 libclang-rt-14-dev libomp-14-dev
 )
 SUDO=""
