@@ -37,7 +37,7 @@ configure_file(predicates/config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pr
 # Every .cpp of the library's folders belongs to the library (one concept a
 # file, so files come and go with the concepts); CONFIGURE_DEPENDS re-globs.
 file(GLOB FC_LIBRARY_SOURCES CONFIGURE_DEPENDS
-  predicates/*.cpp corpus/*.cpp kernels/*.cpp kernels/*/*.cpp fuzz/*.cpp reports/*.cpp)
+  predicates/*.cpp corpus/*.cpp corpus/*/*.cpp kernels/*.cpp kernels/*/*.cpp fuzz/*.cpp reports/*.cpp)
 add_library(fc STATIC ${FC_LIBRARY_SOURCES})
 add_library(fcstudy::fc ALIAS fc)
 target_include_directories(fc PUBLIC

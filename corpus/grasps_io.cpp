@@ -1,11 +1,5 @@
 #include "corpus/grasps_io.hpp"
 
-#include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <istream>
 #include <new>
 #include <ostream>
@@ -15,91 +9,8 @@
 namespace fc {
 namespace {
 
-constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
-constexpr std::size_t kQuoteLimit = 40;  // bytes of a bad token shown in a message
-
-// Offset of the first byte that does not start a well-formed UTF-8 sequence
-// (overlong forms, surrogates and code points above U+10FFFF are rejected),
-// or npos when all of `s` is valid.
-std::size_t first_invalid_utf8(std::string_view s) {
-  auto cont = [&](std::size_t i) {
-    return i < s.size() && (static_cast<unsigned char>(s[i]) & 0xC0) == 0x80;
-  };
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto b = static_cast<unsigned char>(s[i]);
-    if (b < 0x80) {
-      ++i;
-      continue;
-    }
-    std::size_t length = 0;
-    unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-    if (b >= 0xC2 && b <= 0xDF) {
-      length = 2;
-    } else if (b >= 0xE0 && b <= 0xEF) {
-      length = 3;
-      if (b == 0xE0) lo = 0xA0;  // overlong
-      if (b == 0xED) hi = 0x9F;  // UTF-16 surrogates
-    } else if (b >= 0xF0 && b <= 0xF4) {
-      length = 4;
-      if (b == 0xF0) lo = 0x90;  // overlong
-      if (b == 0xF4) hi = 0x8F;  // above U+10FFFF
-    } else {
-      return i;
-    }
-    if (i + 1 >= s.size()) return i;
-    const auto second = static_cast<unsigned char>(s[i + 1]);
-    if (second < lo || second > hi) return i;
-    for (std::size_t k = 2; k < length; ++k)
-      if (!cont(i + k)) return i;
-    i += length;
-  }
-  return std::string_view::npos;
-}
-
-struct Token {
-  std::string_view text;
-  std::size_t column;  // 1-based byte column in the line as the file has it
-};
-
-// Tokens are separated by spaces and tabs only; everything from '#' on is a
-// comment, even directly after a token ("1#note" is the token "1").
-std::vector<Token> tokenize(std::string_view line, std::size_t column_base) {
-  std::vector<Token> tokens;
-  std::size_t i = 0;
-  const std::size_t end = std::min(line.find('#'), line.size());
-  while (i < end) {
-    while (i < end && (line[i] == ' ' || line[i] == '\t')) ++i;
-    if (i == end) break;
-    const std::size_t start = i;
-    while (i < end && line[i] != ' ' && line[i] != '\t') ++i;
-    tokens.push_back({line.substr(start, i - start), column_base + start + 1});
-  }
-  return tokens;
-}
-
-// A token as a message shows it: at most kQuoteLimit bytes, cut on a
-// character boundary, control bytes escaped so a message stays one line.
-std::string quote(std::string_view token) {
-  std::size_t cut = token.size();
-  if (cut > kQuoteLimit) {
-    cut = kQuoteLimit;
-    while (cut > 0 && (static_cast<unsigned char>(token[cut]) & 0xC0) == 0x80) --cut;
-  }
-  std::string out = "'";
-  for (std::size_t i = 0; i < cut; ++i) {
-    const auto u = static_cast<unsigned char>(token[i]);
-    if (u < 0x20 || u == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", u);
-      out += buf;
-    } else {
-      out += token[i];
-    }
-  }
-  out += cut < token.size() ? "'... (" + std::to_string(token.size()) + " bytes)" : "'";
-  return out;
-}
+using line_reader::quote;
+using line_reader::Token;
 
 std::optional<Grasp> fail(std::string* why, std::string reason) {
   if (why) *why = std::move(reason);
@@ -125,34 +36,12 @@ const KindInfo& info(Kind k) {
   return k == Kind::Plain ? plain : k == Kind::Mus ? mus : cone;
 }
 
-// A first token made of letters is a line kind this reader does not know
-// (an extension from a newer writer, or a typo), not a bad number; nan and
-// inf are numbers the number parser names itself.
-bool is_unknown_keyword(std::string_view t) {
-  auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
-  if (t.empty() || !letter(t[0])) return false;
-  for (char c : t)
-    if (!letter(c) && !(c >= '0' && c <= '9') && c != '_') return false;
-  std::string lowered(t);
-  for (char& c : lowered)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  for (const char* word : {"nan", "inf", "infinity", "snan", "qnan"})
-    if (lowered == word) return false;
-  return true;
-}
-
 std::optional<Grasp> parse_line(std::string_view line, std::size_t column_base, std::string* why,
                                 bool* is_blank) {
   if (is_blank) *is_blank = false;
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF
-  // Checked over the whole line, comment included: a NUL or a broken byte
-  // means the file is not the text it claims to be.
-  if (const std::size_t nul = line.find('\0'); nul != std::string_view::npos)
-    return fail(why, "NUL byte at column " + std::to_string(column_base + nul + 1));
-  if (const std::size_t bad = first_invalid_utf8(line); bad != std::string_view::npos)
-    return fail(why, "invalid UTF-8 at column " + std::to_string(column_base + bad + 1));
-
-  const std::vector<Token> tokens = tokenize(line, column_base);
+  std::optional<std::vector<Token>> split = line_reader::split_line(line, column_base, why);
+  if (!split) return std::nullopt;
+  const std::vector<Token>& tokens = *split;
   if (tokens.empty()) {
     if (is_blank) *is_blank = true;
     if (why) why->clear();
@@ -162,7 +51,7 @@ std::optional<Grasp> parse_line(std::string_view line, std::size_t column_base, 
   Kind kind = Kind::Plain;
   if (tokens[0].text == "mus") kind = Kind::Mus;
   else if (tokens[0].text == "cone") kind = Kind::Cone;
-  else if (is_unknown_keyword(tokens[0].text))
+  else if (line_reader::is_unknown_keyword(tokens[0].text))
     return fail(why, "unknown line kind " + quote(tokens[0].text) +
                          " (a line starts with a number, 'mus' or 'cone')");
   const KindInfo& k = info(kind);
@@ -170,10 +59,8 @@ std::optional<Grasp> parse_line(std::string_view line, std::size_t column_base, 
   const std::size_t values = 3 * k.per_contact.size() + (k.shared_mu ? 1 : 0);
   const std::size_t found = tokens.size() - first;
   if (found != values && found != values + 1) {
-    std::string where = k.keyword ? std::string(" after '") + k.keyword + "'" : "";
-    return fail(why, "wrong number of tokens: found " + std::to_string(found) + where +
-                         ", expected " + std::to_string(values) + " (" + k.layout + ") or " +
-                         std::to_string(values + 1) + " (with the expected verdict 0 or 1)");
+    const std::string where = k.keyword ? std::string(" after '") + k.keyword + "'" : "";
+    return fail(why, line_reader::wrong_token_count(found, where, values, k.layout));
   }
 
   std::vector<mpq_class> v;
@@ -185,21 +72,16 @@ std::optional<Grasp> parse_line(std::string_view line, std::size_t column_base, 
                                     : std::string("mu");
     std::string reason;
     std::optional<mpq_class> q = parse_rational(t.text, &reason);
-    if (!q)
-      return fail(why, "bad number in token " + std::to_string(first + i + 1) + " (" + field +
-                           ", column " + std::to_string(t.column) + ") " + quote(t.text) + ": " +
-                           reason);
+    if (!q) return fail(why, line_reader::bad_number(first + i + 1, field, t, reason));
     v.push_back(std::move(*q));
   }
 
   Grasp g;
   if (found == values + 1) {
-    const Token& t = tokens.back();
-    // Strictly the characters 0 or 1: a verdict, not a number to round.
-    if (t.text != "0" && t.text != "1")
-      return fail(why, "expected verdict (token " + std::to_string(tokens.size()) + ", column " +
-                           std::to_string(t.column) + ") must be 0 or 1, got " + quote(t.text));
-    g.expected = t.text == "1";
+    bool verdict = false;
+    if (!line_reader::parse_expected_verdict(tokens.back(), tokens.size(), &verdict, why))
+      return std::nullopt;
+    g.expected = verdict;
   }
 
   for (int c = 0; c < 3; ++c) {
@@ -229,17 +111,6 @@ std::optional<Grasp> parse_line(std::string_view line, std::size_t column_base, 
   return g;
 }
 
-void add_entry(ReadResult& r, std::size_t line, std::optional<Grasp> g, const std::string& name,
-               std::string why) {
-  if (g) {
-    r.entries.push_back({line, true, r.grasps.size()});
-    r.grasps.push_back({std::move(*g), line});
-  } else {
-    r.entries.push_back({line, false, r.errors.size()});
-    r.errors.push_back({name, line, std::move(why)});
-  }
-}
-
 std::string join(const std::vector<std::string>& parts, const char* sep) {
   std::string out;
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -251,11 +122,6 @@ std::string join(const std::vector<std::string>& parts, const char* sep) {
 
 }  // namespace
 
-std::string ReadError::message() const {
-  if (line == 0) return file + ": " + reason;
-  return file + ":" + std::to_string(line) + ": " + reason;
-}
-
 std::optional<Grasp> parse_grasp_line(std::string_view line, std::string* why, bool* is_blank) {
   try {
     return parse_line(line, 0, why, is_blank);
@@ -266,52 +132,15 @@ std::optional<Grasp> parse_grasp_line(std::string_view line, std::string* why, b
 }
 
 ReadResult read_grasps(std::istream& in, const std::string& name) {
-  ReadResult r;
-  std::string line;
-  std::size_t number = 0;
-  // getline grows the string as needed, so a line of any length is read
-  // whole, in time linear in its length.
-  while (std::getline(in, line)) {
-    ++number;
-    std::string_view view(line);
-    std::size_t column_base = 0;
-    if (number == 1 && view.substr(0, kByteOrderMark.size()) == kByteOrderMark) {
-      view.remove_prefix(kByteOrderMark.size());
-      column_base = kByteOrderMark.size();
-    }
-    std::string why;
-    bool blank = false;
-    std::optional<Grasp> g;
-    try {
-      g = parse_line(view, column_base, &why, &blank);
-    } catch (const std::bad_alloc&) {
-      why = "out of memory";
-    }
-    if (!blank) add_entry(r, number, std::move(g), name, std::move(why));
-  }
-  if (in.bad())
-    r.errors.push_back({name, 0, "read error after line " + std::to_string(number)});
-  else if (r.entries.empty())
-    r.errors.push_back({name, 0, "no grasps"});
-  return r;
+  return line_reader::read_lines<ReadResult>(
+      in, name, [](std::string_view line, std::size_t column_base, std::string* why, bool* blank) {
+        return parse_line(line, column_base, why, blank);
+      });
 }
 
 ReadResult read_grasps_file(const std::string& path) {
-  auto whole_file_error = [&](std::string reason) {
-    ReadResult r;
-    r.errors.push_back({path, 0, std::move(reason)});
-    return r;
-  };
-  std::error_code ec;
-  // An ifstream opens a directory and then reads it as empty, which would
-  // come out as "no grasps"; say what is really wrong.
-  if (std::filesystem::is_directory(path, ec)) return whole_file_error("cannot read: is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);  // binary: CRLF is the reader's business
-  if (!in.is_open())
-    return whole_file_error(std::string("cannot open: ") +
-                            (errno ? std::strerror(errno) : "unknown error"));
-  return read_grasps(in, path);
+  return line_reader::read_file<ReadResult>(
+      path, [](std::istream& in, const std::string& name) { return read_grasps(in, name); });
 }
 
 void write_grasp_line(std::ostream& out, const Grasp& g) {
@@ -348,14 +177,7 @@ void write_grasp_line(std::ostream& out, const Grasp& g) {
 }
 
 void write_grasps(std::ostream& out, const std::vector<Grasp>& gs, const std::string& header_comment) {
-  std::size_t start = 0;
-  while (start < header_comment.size()) {
-    std::size_t end = header_comment.find('\n', start);
-    if (end == std::string::npos) end = header_comment.size();
-    const std::string_view text = std::string_view(header_comment).substr(start, end - start);
-    out << (text.empty() ? "#" : "# ") << text << '\n';
-    start = end + 1;
-  }
+  line_reader::write_comment(out, header_comment);
   for (const Grasp& g : gs) write_grasp_line(out, g);
 }
 

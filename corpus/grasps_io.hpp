@@ -30,27 +30,13 @@
 #include <vector>
 
 #include "corpus/grasp.hpp"
+#include "corpus/line_reader.hpp"  // ReadError, ReadEntry
 
 namespace fc {
 
 struct GraspLine {
   Grasp grasp;
   std::size_t line_number;  // 1-based
-};
-
-struct ReadError {
-  std::string file;
-  std::size_t line;  // 1-based; 0 for an error about the whole file
-  std::string reason;
-  // "file:line: reason", or "file: reason" when line is 0.
-  std::string message() const;
-};
-
-// One grasp line or one bad line of a file, in file order.
-struct ReadEntry {
-  std::size_t line_number;
-  bool is_grasp;      // chooses the vector `index` points into:
-  std::size_t index;  // ReadResult::grasps if is_grasp, else ReadResult::errors
 };
 
 struct ReadResult {
