@@ -204,6 +204,38 @@ TEST_CASE("collinear, tangent and empty grasps hold their relation and are never
   }
 }
 
+TEST_CASE("tangent and empty pyramids: a wrench-space functional certifies no force closure", "[3d][families]") {
+  // For the planted contact i and the line through the other two contacts
+  // j, k, the torque about that line, phi(f at p) = ((p - p_j) x f) . (p_k - p_j),
+  // is a linear functional of the wrench (f, p x f). It must vanish on every
+  // wrench of contacts j and k and be >= 0 on every edge wrench of contact
+  // i, or <= 0 on every one (phi itself is nonzero: its torque part is
+  // p_k - p_j). Then every wrench lies in one closed half-space of R^6, and
+  // the grasp is not force closure, whatever a kernel says.
+  for (const char* family : {"tangent", "empty"})
+    for (const Grasp3& g : grasps(family, ConeChoice::Polyhedral)) {
+      const Vec3Q m = plane_normal(g);
+      bool certified = false;
+      for (int i = 0; i < 3 && !certified; ++i) {
+        const Contact3 &ci = g.contacts[i], &cj = g.contacts[(i + 1) % 3], &ck = g.contacts[(i + 2) % 3];
+        if (!(std::string(family) == "tangent" ? touches(ci, m) : misses(ci, m))) continue;
+        const Vec3Q t = sub(ck.p, cj.p);
+        auto phi = [&](const Vec3Q& p, const Vec3Q& f) { return dot(cross(sub(p, cj.p), f), t); };
+        for (const Contact3* other : {&cj, &ck})
+          for (const Vec3Q& e : other->edges) REQUIRE(sgn(phi(other->p, e)) == 0);
+        int pos = 0, neg = 0;
+        for (const Vec3Q& e : ci.edges) {
+          const int s = sgn(phi(ci.p, e));
+          pos += s > 0;
+          neg += s < 0;
+        }
+        certified = pos == 0 || neg == 0;
+      }
+      INFO(family << "\n" << line_of(g));
+      REQUIRE(certified);
+    }
+}
+
 TEST_CASE("axis-in-plane, box and antipodal grasps hold their relation", "[3d][families]") {
   for (ConeChoice form : kForms) {
     INFO("form " << static_cast<int>(form));

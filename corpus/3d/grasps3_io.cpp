@@ -26,8 +26,9 @@ std::optional<Grasp3> fail(std::string* why, std::string reason) {
 
 bool is_zero(const Vec3Q& v) { return sgn(v[0]) == 0 && sgn(v[1]) == 0 && sgn(v[2]) == 0; }
 
-// The field a number token states, for messages: x1, nz3, mu, e2.5y.
-std::string circular_field(std::size_t i) {
+// The field number token i (0-based, after the keyword and K) states, for
+// messages: x1, nz3, mu; x2, e2.5y (contact 2's fifth edge, y) for K edges.
+std::string circular_field(std::size_t i, std::size_t /*k*/) {
   static const char* const names[] = {"x", "y", "z", "nx", "ny", "nz"};
   return i < 18 ? names[i % 6] + std::to_string(i / 6 + 1) : "mu";
 }
@@ -69,8 +70,6 @@ bool parse_numbers(const std::vector<Token>& tokens, std::size_t first, std::siz
   }
   return true;
 }
-
-std::string circular_field_k(std::size_t i, std::size_t) { return circular_field(i); }
 
 Vec3Q vec(const std::vector<mpq_class>& v, std::size_t at) { return {v[at], v[at + 1], v[at + 2]}; }
 
@@ -114,7 +113,7 @@ std::optional<Grasp3> parse_line(std::string_view line, std::size_t column_base,
     return fail(why, line_reader::wrong_token_count(found, where, values, layout));
 
   std::vector<mpq_class> v;
-  if (!parse_numbers(tokens, first, values, polyhedral ? edges_field : circular_field_k, k, &v, why))
+  if (!parse_numbers(tokens, first, values, polyhedral ? edges_field : circular_field, k, &v, why))
     return std::nullopt;
 
   Grasp3 g;
