@@ -62,4 +62,14 @@ QhullResult qhull_force_closure(const Grasp& g);
 QhullResult qhull_force_closure(const Wrench<double>* w, std::size_t n,
                                 const char* options = kQhullGraspItOptions);
 
+// The pieces the 6D wrapper (kernels/3d/qhull6.hpp) shares with this one.
+// The exact power of two that brings points of dimension dim whose largest
+// |coordinate| is `largest` near unit size when they are far from it (see
+// qhull.cpp), else 1.
+double qhull_unit_factor(double largest, int dim);
+// Is the origin strictly inside every facet of the hull of the n points of
+// dimension dim (row-major, finite, read in place)? qhull's messages go to
+// /dev/null; an error return is {false, true}.
+QhullResult qhull_origin_strictly_inside(double* points, int dim, std::size_t n, const char* options);
+
 }  // namespace fc

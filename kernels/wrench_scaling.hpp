@@ -1,4 +1,5 @@
-// Exact power-of-two rescaling of wrenches before a linear program (liu, zw):
+// Exact power-of-two rescaling of wrenches before a linear program (liu, zw;
+// the units alone, wrench_units, also for the 6D lp of kernels/3d/lp6.hpp):
 // GLPK's tolerances are absolute, so its verdicts would otherwise depend on
 // the units of force and length.
 #pragma once
@@ -24,6 +25,23 @@ enum class WrenchScaling { None, Uniform, ForceTorque };
 
 enum class WrenchCheck { Ok, NotFinite, AllZero };
 
+// The powers of two that multiply the force and the torque coordinates, for
+// wrenches of any dimension whose largest |force coordinate| is F and largest
+// |torque coordinate| is T (not both zero).
+struct WrenchUnits {
+  double force = 1.0, torque = 1.0;
+};
+inline WrenchUnits wrench_units(double F, double T, WrenchScaling scaling) {
+  WrenchUnits u;
+  if (scaling == WrenchScaling::Uniform) {
+    u.force = u.torque = std::ldexp(1.0, -std::ilogb(std::max(F, T)));
+  } else if (scaling == WrenchScaling::ForceTorque) {
+    u.force = sign(F) > 0 ? std::ldexp(1.0, -std::ilogb(F)) : 1.0;
+    u.torque = sign(T) > 0 ? std::ldexp(1.0, -std::ilogb(T)) : 1.0;
+  }
+  return u;
+}
+
 // Writes the scaled wrenches into `out`; NotFinite (GLPK has no defined
 // behaviour on inf/NaN) and AllZero (no hull interior) leave it unspecified.
 inline WrenchCheck scale_wrenches(const Wrench<double>* w, std::size_t n, WrenchScaling scaling,
@@ -35,15 +53,9 @@ inline WrenchCheck scale_wrenches(const Wrench<double>* w, std::size_t n, Wrench
     T = std::max(T, std::fabs(w[i].tau));
   }
   if (sign(F) == 0 && sign(T) == 0) return WrenchCheck::AllZero;
-  double force_unit = 1.0, torque_unit = 1.0;
-  if (scaling == WrenchScaling::Uniform) {
-    force_unit = torque_unit = std::ldexp(1.0, -std::ilogb(std::max(F, T)));
-  } else if (scaling == WrenchScaling::ForceTorque) {
-    force_unit = sign(F) > 0 ? std::ldexp(1.0, -std::ilogb(F)) : 1.0;
-    torque_unit = sign(T) > 0 ? std::ldexp(1.0, -std::ilogb(T)) : 1.0;
-  }
+  const WrenchUnits u = wrench_units(F, T, scaling);
   out.resize(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = {force_unit * w[i].fx, force_unit * w[i].fy, torque_unit * w[i].tau};
+  for (std::size_t i = 0; i < n; ++i) out[i] = {u.force * w[i].fx, u.force * w[i].fy, u.torque * w[i].tau};
   return WrenchCheck::Ok;
 }
 
