@@ -3,7 +3,9 @@
 // the sandwich's exact verifications, the one-sided argument, and the cost.
 #include <catch2/catch.hpp>
 
-#include <chrono>
+#include <time.h>
+
+#include <algorithm>
 #include <iostream>
 #include <random>
 
@@ -75,6 +77,20 @@ TEST_CASE("3d positive span: the theorem's two conditions", "[3d]") {
   for (std::size_t j = 0; j < scaled.size(); ++j)
     for (mpq_class& x : scaled[j]) x *= (j % 2 ? big : tiny);
   CHECK(fc::positively_spans_r6(scaled));
+  // Integers beyond a double's 53 bits (the Gmpz path of the LP): e_1
+  // replaced by (2^80, 1, 0, 0, 0, 0) in the minimal positive basis. Zero
+  // combination a e_1' + b e_2 + .. + c (-1, .., -1): c = 2^80 a, b = c - a,
+  // the others c: strictly positive. With -(e_2 + .. + e_6) as the last
+  // vector instead, coordinate 1 forces a 2^80 = 0: not strictly positive.
+  mpq_class two80 = 1;
+  mpq_mul_2exp(two80.get_mpq_t(), two80.get_mpq_t(), 80);
+  std::vector<Wrench6Q> wide = simplex;
+  wide[0] = {two80, 1, 0, 0, 0, 0};
+  CHECK(fc::exact_rank6(wide) == 6);
+  CHECK(fc::positively_spans_r6(wide));
+  wide.back() = {0, -1, -1, -1, -1, -1};
+  CHECK(fc::exact_rank6(wide) == 6);
+  CHECK_FALSE(fc::positively_spans_r6(wide));
 }
 
 TEST_CASE("3d hull-exact: polyhedral hand-built grasps", "[3d]") {
@@ -234,6 +250,20 @@ TEST_CASE("3d hull-exact: circular grasps, sandwich and one-sided", "[3d]") {
     CHECK(fc::hull_exact3d(g, &stats) == Verdict::NotForceClosure);
     CHECK(stats.sandwich[0] == 1);
   }
+  // Tiny friction: the equator grasp is force closure for every mu > 0.
+  // At mu = 2^-40 the 30-bit pyramids fail their exact check and the
+  // full-precision ones pass; at mu = 2^-70 the double construction cannot
+  // keep the margin (mu * delta is below the rounding of the unit axis), no
+  // pyramid verifies, no cone is one-sided: the reference answers Undecided
+  // (a known limitation, counted in the stats).
+  {
+    HullExact3Stats stats;
+    CHECK(fc::hull_exact3d(equator_grasp("1/1099511627776"), &stats) == Verdict::ForceClosure);  // 2^-40
+    CHECK(stats.unverified_pyramids == 0);
+    CHECK(fc::hull_exact3d(equator_grasp("1/1180591620717411303424"), &stats) == Verdict::Undecided);  // 2^-70
+    CHECK(stats.undecided == 1);
+    CHECK(stats.unverified_pyramids > 0);
+  }
   // Mixed forms: the equator grasp with contact 1 polyhedral (its four
   // edges at s = 1/10): force closure as derived.
   {
@@ -246,11 +276,18 @@ TEST_CASE("3d hull-exact: circular grasps, sandwich and one-sided", "[3d]") {
   }
 }
 
-// Cost of one reference verdict, printed (ms a grasp): polyhedral K = 4 and
-// K = 16 (LP), circular generic (sandwich).
+// Cost of one reference verdict, printed (thread CPU ms a grasp: the
+// machine is shared, wall time is not a measure): polyhedral K = 4 and
+// K = 16 (one exact LP), circular generic (sandwich; the one-sided grasps,
+// decided without any LP, reported apart).
 TEST_CASE("3d hull-exact: time per grasp", "[3d]") {
   const std::uint64_t seed = fc::test::seed(20240613);
   std::cout << "3d hull-exact timing, seed " << seed << "\n";
+  auto cpu_ms = [] {
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+  };
   struct Kind {
     const char* name;
     bool polyhedral;
@@ -264,11 +301,22 @@ TEST_CASE("3d hull-exact: time per grasp", "[3d]") {
     for (int i = 0; i < k.count; ++i) grasps.push_back(fc::test3::random_grasp3(rng, k.polyhedral, k.edges));
     HullExact3Stats stats;
     int fc_count = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (const Grasp3& g : grasps) fc_count += fc::hull_exact3d(g, &stats) == Verdict::ForceClosure;
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / k.count;
-    std::cout << "  " << k.name << ": " << ms << " ms/grasp, " << fc_count << "/" << k.count << " FC; sandwich";
+    double total = 0, lp_total = 0;  // lp_total: the grasps not decided by the one-sided argument
+    int lp_grasps = 0;
+    for (const Grasp3& g : grasps) {
+      const std::uint64_t one_sided_before = stats.one_sided;
+      const double t0 = cpu_ms();
+      fc_count += fc::hull_exact3d(g, &stats) == Verdict::ForceClosure;
+      const double t = cpu_ms() - t0;
+      total += t;
+      if (stats.one_sided == one_sided_before) {
+        lp_total += t;
+        ++lp_grasps;
+      }
+    }
+    std::cout << "  " << k.name << ": " << total / k.count << " ms/grasp (" << lp_total / std::max(lp_grasps, 1)
+              << " ms on the " << lp_grasps << " not one-sided), " << fc_count << "/" << k.count
+              << " FC; sandwich by level";
     for (auto s : stats.sandwich) std::cout << " " << s;
     std::cout << ", one-sided " << stats.one_sided << ", collinear " << stats.collinear << ", undecided "
               << stats.undecided << ", unverified pyramids " << stats.unverified_pyramids << "\n";

@@ -40,14 +40,27 @@ Vec3d unit_size_axis(const Vec3Q& n) {
 }
 
 // The pyramid of kernels/3d/wrenches6.hpp for friction mu * factor, read
-// back exactly; nothing if a double is not finite.
-std::optional<std::vector<Vec3Q>> placed_edges(const Vec3Q& n, const mpq_class& mu, double factor, int facets) {
+// back exactly; nothing if a double is not finite. When `shorten`, every
+// coordinate is first rounded to a multiple of a power of two 2^-12 times
+// the margin mu |factor - 1| between the pyramid and the cone (the edges are
+// unit axis + radial part, so that margin is absolute): shorter rationals,
+// hence smaller integers in the exact LP, while the rounding moves an edge
+// by far less than the margin (the verification decides in any case).
+std::optional<std::vector<Vec3Q>> placed_edges(const Vec3Q& n, const mpq_class& mu, double factor, int facets,
+                                               bool shorten) {
   const double mu_d = nearest_double(mu) * factor;
   if (!std::isfinite(mu_d) || !(mu_d > 0) || facets < 3) return std::nullopt;
   const Vec3d axis = unit_size_axis(n);
+  const double margin = nearest_double(mu) * std::fabs(factor - 1);
+  // (No rounding for a margin beyond double range: a grid finer than the
+  // doubles' own changes nothing, and 2^-quantum could overflow.)
+  const bool grid = shorten && std::isnormal(margin) && std::ilogb(margin) > -900;
+  const int quantum = grid ? std::ilogb(margin) - 12 : 0;
   std::vector<Vec3Q> edges;
   edges.reserve(static_cast<std::size_t>(facets));
-  for (const Vec3d& e : inscribed_pyramid_edges(axis, mu_d, facets)) {
+  for (Vec3d e : inscribed_pyramid_edges(axis, mu_d, facets)) {
+    if (grid)
+      for (int i = 0; i < 3; ++i) e[i] = std::ldexp(std::nearbyint(std::ldexp(e[i], -quantum)), quantum);
     if (!e.allFinite()) return std::nullopt;
     edges.push_back({mpq_class(e[0]), mpq_class(e[1]), mpq_class(e[2])});
   }
@@ -94,18 +107,24 @@ bool surrounds_circular_cone(const std::vector<Vec3Q>& edges, const Vec3Q& n, co
 }
 
 std::optional<std::vector<Vec3Q>> inscribed_pyramid_q(const Vec3Q& n, const mpq_class& mu, int facets) {
-  std::optional<std::vector<Vec3Q>> edges = placed_edges(n, mu, 1 - sandwich_margin(facets), facets);
-  if (!edges) return std::nullopt;
-  for (const Vec3Q& e : *edges)
-    if (!in_circular_cone(e, n, mu)) return std::nullopt;
-  return edges;
+  for (bool shorten : {true, false}) {
+    std::optional<std::vector<Vec3Q>> edges = placed_edges(n, mu, 1 - sandwich_margin(facets), facets, shorten);
+    if (!edges) return std::nullopt;
+    bool inside = true;
+    for (const Vec3Q& e : *edges) inside = inside && in_circular_cone(e, n, mu);
+    if (inside) return edges;
+  }
+  return std::nullopt;
 }
 
 std::optional<std::vector<Vec3Q>> circumscribed_pyramid_q(const Vec3Q& n, const mpq_class& mu, int facets) {
   const double grow = (1 + sandwich_margin(facets)) / std::cos(std::acos(-1.0) / facets);
-  std::optional<std::vector<Vec3Q>> edges = placed_edges(n, mu, grow, facets);
-  if (!edges || !surrounds_circular_cone(*edges, n, mu)) return std::nullopt;
-  return edges;
+  for (bool shorten : {true, false}) {
+    std::optional<std::vector<Vec3Q>> edges = placed_edges(n, mu, grow, facets, shorten);
+    if (!edges) return std::nullopt;
+    if (surrounds_circular_cone(*edges, n, mu)) return edges;
+  }
+  return std::nullopt;
 }
 
 }  // namespace fc

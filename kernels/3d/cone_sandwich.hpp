@@ -10,7 +10,9 @@
 // The edges are placed from double approximations (the pyramid of
 // kernels/3d/wrenches6.hpp with a shrunk or grown friction coefficient,
 // a safety margin between the pyramid and the cone's boundary), read back as
-// the exact dyadic rationals those doubles are, and then VERIFIED in exact
+// the exact dyadic rationals those doubles are (first rounded to a grid
+// 2^12 times finer than the margin, for smaller numbers in the exact LP; at
+// full double precision if that fails its check), and then VERIFIED in exact
 // rational arithmetic: the containment claims rest on the verification
 // alone, never on the doubles. A pyramid that fails its verification (a
 // double overflow, a mu too small for the margin to survive rounding, ...)

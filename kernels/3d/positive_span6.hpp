@@ -19,11 +19,13 @@
 // lambda = 1 + mu gives the standard form: mu >= 0, W mu = -W 1, which CGAL's
 // exact simplex (QP_solver) decides without any tolerance.
 //
-// Both tests are exact: (a) by Gaussian elimination over mpq_class, (b) by
-// CGAL::solve_nonnegative_linear_program with CGAL::Gmpz as input and exact
-// type, after each wrench is multiplied by a positive rational making it a
-// primitive integer vector (a positive multiple spans the same ray, so
-// neither (a) nor (b) changes).
+// Both tests are exact, on the wrenches multiplied each by a positive
+// rational making it a primitive integer vector (a positive multiple spans
+// the same ray, so neither (a) nor (b) changes): (a) first by one exact 6 x 6
+// determinant of six wrenches a double QR picks (nonzero proves rank 6),
+// else by Gaussian elimination over mpq_class; (b) by
+// CGAL::solve_nonnegative_linear_program, with double input and exact type
+// CGAL::Gmpzf when every integer fits a double exactly, else CGAL::Gmpz.
 #pragma once
 
 #include <gmpxx.h>
