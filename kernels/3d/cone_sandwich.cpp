@@ -10,6 +10,8 @@
 
 namespace fc {
 
+double sandwich_margin(int facets) { return (1 - std::cos(std::acos(-1.0) / facets)) / 8; }
+
 namespace {
 
 mpq_class dot(const Vec3Q& a, const Vec3Q& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -42,16 +44,17 @@ Vec3d unit_size_axis(const Vec3Q& n) {
 // The pyramid of kernels/3d/wrenches6.hpp for friction mu * factor, read
 // back exactly; nothing if a double is not finite. When `shorten`, every
 // coordinate is first rounded to a multiple of a power of two 2^-12 times
-// the margin mu |factor - 1| between the pyramid and the cone (the edges are
-// unit axis + radial part, so that margin is absolute): shorter rationals,
+// the margin mu * sandwich_margin(facets) that the pyramid keeps from the
+// cone's boundary (the edges are unit axis + radial part, so that margin is
+// absolute): shorter rationals,
 // hence smaller integers in the exact LP, while the rounding moves an edge
 // by far less than the margin (the verification decides in any case).
 std::optional<std::vector<Vec3Q>> placed_edges(const Vec3Q& n, const mpq_class& mu, double factor, int facets,
                                                bool shorten) {
   const double mu_d = nearest_double(mu) * factor;
-  if (!std::isfinite(mu_d) || !(mu_d > 0) || facets < 3) return std::nullopt;
+  if (!std::isfinite(mu_d) || sign(mu_d) <= 0 || facets < 3) return std::nullopt;
   const Vec3d axis = unit_size_axis(n);
-  const double margin = nearest_double(mu) * std::fabs(factor - 1);
+  const double margin = nearest_double(mu) * sandwich_margin(facets);
   // (No rounding for a margin beyond double range: a grid finer than the
   // doubles' own changes nothing, and 2^-quantum could overflow.)
   const bool grid = shorten && std::isnormal(margin) && std::ilogb(margin) > -900;
@@ -68,8 +71,6 @@ std::optional<std::vector<Vec3Q>> placed_edges(const Vec3Q& n, const mpq_class& 
 }
 
 }  // namespace
-
-double sandwich_margin(int facets) { return (1 - std::cos(std::acos(-1.0) / facets)) / 8; }
 
 bool in_circular_cone(const Vec3Q& e, const Vec3Q& n, const mpq_class& mu) {
   const mpq_class d = dot(e, n);

@@ -28,10 +28,15 @@
 //   Undecided     none of the above settled it (the sandwich never closed and
 //                 no cone is one-sided): the reference prints `?`. These are
 //                 grasps on (or within the last pyramid's gap of) the
-//                 boundary with a curved cone where it matters.
+//                 boundary with a curved cone where it matters, and grasps
+//                 whose friction is so small (about mu < 1e-14) that the
+//                 double-placed pyramids cannot keep their margin and fail
+//                 their exact checks (HullExact3Stats::unverified_pyramids).
 //
-// Cost (g++ 12 -O2, see tests/test_3d_hull_exact.cpp "[.bench]"): reported
-// in the tests' timing output; it is a reference, not a kernel to race.
+// Cost (thread CPU time a grasp, g++ 12 -O2, the seeded generic grasps of
+// tests/test_3d_hull_exact.cpp "time per grasp"): polyhedral K = 4 0.21 ms,
+// K = 16 0.44 ms; circular 0.47 ms (0.68 ms on the two thirds that the
+// sandwich decides, nearly all at 8 edges; the rest are one-sided).
 //
 // Thread safe: no state outside the call (stats are the caller's).
 #pragma once

@@ -83,7 +83,7 @@ bool nonzero_guessed_minor(const std::vector<IntegerWrench>& z) {
     // wrench for its integer size.
     double big = 0;
     for (int k = 0; k < 6; ++k) big = std::max(big, std::fabs(z[static_cast<std::size_t>(j)][k].get_d()));
-    if (!std::isfinite(big) || !(big > 0)) return false;
+    if (!std::isfinite(big) || sign(big) <= 0) return false;
     for (int k = 0; k < 6; ++k) a(k, j) = z[static_cast<std::size_t>(j)][k].get_d() / big;
   }
   const Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic>> qr(a);
