@@ -34,9 +34,11 @@
 //                 their exact checks (HullExact3Stats::unverified_pyramids).
 //
 // Cost (thread CPU time a grasp, g++ 12 -O2, the seeded generic grasps of
-// tests/test_3d_hull_exact.cpp "time per grasp"): polyhedral K = 4 0.21 ms,
-// K = 16 0.44 ms; circular 0.47 ms (0.68 ms on the two thirds that the
-// sandwich decides, nearly all at 8 edges; the rest are one-sided).
+// tests/test_3d_hull_exact.cpp "time per grasp", spread of a few runs on a
+// shared machine): polyhedral K = 4 0.16-0.21 ms, K = 16 0.32-0.44 ms;
+// circular 0.32-0.47 ms (0.47-0.68 ms on the two thirds that the sandwich
+// decides, nearly all at 8 edges; the rest are one-sided). For scale, lp6
+// takes about 0.03 ms, qhull6 0.2 ms (12 points) to 12 ms (48 points).
 //
 // Thread safe: no state outside the call (stats are the caller's).
 #pragma once
