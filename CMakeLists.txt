@@ -23,6 +23,8 @@ pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 find_package(OpenMP REQUIRED)  # the study runs its triples on every core
+find_package(CLI11 CONFIG REQUIRED)          # the command line's option parser
+find_package(nlohmann_json CONFIG REQUIRED)  # the command line's JSON writer
 # GLPK ships no CMake or pkg-config file on Debian: find it by hand.
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
@@ -57,7 +59,7 @@ target_compile_options(fc PUBLIC -ffp-contract=off
 
 file(GLOB FC_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(fcstudy ${FC_CLI_SOURCES})
-target_link_libraries(fcstudy PRIVATE fc)
+target_link_libraries(fcstudy PRIVATE fc CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 install(TARGETS fc EXPORT fcstudyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fcstudy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

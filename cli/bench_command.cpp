@@ -8,28 +8,46 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "corpus/circle_sampler.hpp"
 #include "kernels/evaluate.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/ns/ns.hpp"
 #include "kernels/registry.hpp"
+#include "support/csv.hpp"
 
 namespace fc::cli {
 
 namespace {
 
-const char* const kHelp =
-    "usage: fcstudy bench [--n N] [--slow-n M] [--seed S] [--json FILE] [--csv FILE]\n"
-    "\n"
-    "Times every kernel on N seeded generic grasps (default 1000000; contacts on a\n"
-    "circle of radius 100, mu = 1120/6351) and prints ns per test and the ratio to\n"
-    "NS in double, all from this one run. Kernels in exact arithmetic or outside\n"
-    "libraries run on the first M of the same grasps (default 20000).\n"
-    "Also checks that every kernel's verdict count on the timed grasps is reported.\n";
+const char* const kDescription =
+    "Times every kernel on N seeded generic grasps (contacts on a circle of radius\n"
+    "100, mu = 1120/6351) and prints ns per test and the ratio to NS in double, all\n"
+    "from this one run. Kernels in exact arithmetic or outside libraries run on the\n"
+    "first M of the same grasps. Also reports every kernel's force-closure count on\n"
+    "the timed grasps.";
+
+const char* const kFooter =
+    "Files: --csv and --json hold one row a kernel and precision: kernel, precision,\n"
+    "grasps, ns_per_test, ratio_to_ns_double, force_closure, fallbacks (the JSON adds\n"
+    "the run's grasps and seed).";
+
+// Every grasp is held four times (exact and three prepared forms): a bound
+// on --n that keeps a typo from asking for terabytes.
+constexpr std::size_t kMaxGrasps = 100000000;
+
+struct Options {
+  std::size_t n = 1000000, slow_n = 20000;
+  std::uint64_t seed = 1;
+  std::string json_path, csv_path;
+};
 
 struct Row {
   std::string kernel, precision;
@@ -56,46 +74,46 @@ Row time_kernel(const std::string& kernel, const std::string& precision, std::si
   return r;
 }
 
-}  // namespace
+// ostream's default formatting (6 significant digits), which the CSV has always had.
+std::string text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
 
-int bench_command(const Args& args) {
-  std::size_t n = 1000000, slow_n = 20000;
-  std::uint64_t seed = 1;
-  std::string json_path, csv_path;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto next = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-      return args[++i];
-    };
-    try {
-      if (a == "--help" || a == "-h") {
-        std::fputs(kHelp, stdout);
-        return kExitOk;
-      } else if (a == "--n") {
-        n = std::stoull(next());
-      } else if (a == "--slow-n") {
-        slow_n = std::stoull(next());
-      } else if (a == "--seed") {
-        seed = std::stoull(next());
-      } else if (a == "--json") {
-        json_path = next();
-      } else if (a == "--csv") {
-        csv_path = next();
-      } else {
-        std::fprintf(stderr, "fcstudy bench: unknown option '%s' (see --help)\n", a.c_str());
-        return kExitBadInput;
-      }
-    } catch (const std::logic_error&) {
-      std::fprintf(stderr, "fcstudy bench: bad value for %s\n", a.c_str());
-      return kExitBadInput;
-    }
-  }
-  if (n == 0) {
-    std::fputs("fcstudy bench: --n must be positive\n", stderr);
-    return kExitBadInput;
-  }
-  slow_n = std::min(slow_n, n);
+void write_csv(const std::string& path, const std::vector<Row>& rows, double base) {
+  std::ofstream f(path);
+  write_csv_row(f,
+                {"kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure", "fallbacks"});
+  for (const Row& r : rows)
+    write_csv_row(f, {r.kernel, r.precision, std::to_string(r.grasps), text(r.ns_per_test), text(r.ns_per_test / base),
+                      std::to_string(r.force_closure), std::to_string(r.fallbacks)});
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+void write_json(const std::string& path, const std::vector<Row>& rows, double base, std::size_t n, std::uint64_t seed) {
+  // ordered_json keeps the fields in the order they have always been written.
+  nlohmann::ordered_json out;
+  out["grasps"] = n;
+  out["seed"] = seed;
+  out["rows"] = nlohmann::ordered_json::array();
+  for (const Row& r : rows)
+    out["rows"].push_back({{"kernel", r.kernel},
+                           {"precision", r.precision},
+                           {"grasps", r.grasps},
+                           {"ns_per_test", r.ns_per_test},
+                           {"ratio_to_ns_double", r.ns_per_test / base},
+                           {"force_closure", r.force_closure},
+                           {"fallbacks", r.fallbacks}});
+  std::ofstream f(path);
+  f << out.dump() << '\n';
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+int run_bench(const Options& o) {
+  const std::size_t n = o.n;
+  const std::uint64_t seed = o.seed;
+  const std::size_t slow_n = std::min(o.slow_n, n);
 
   std::fprintf(stderr, "bench: generating %zu grasps (seed %llu)...\n", n, static_cast<unsigned long long>(seed));
   const std::vector<Grasp> grasps = circle_grasps(n, seed, mpq_class(100), mpq_class(1120, 6351));
@@ -130,8 +148,7 @@ int bench_command(const Args& args) {
     const std::size_t count =
         std::max(probe, std::min(n, static_cast<std::size_t>(budget_ns / std::max(trial.ns_per_test, 1.0))));
     rows.push_back(time_kernel(k.name, "double", count, count == n ? 3 : 1, body(count)));
-    std::fprintf(stderr, "bench: %-10s %10.1f ns/test on %zu grasps\n", k.name.c_str(), rows.back().ns_per_test,
-                 count);
+    std::fprintf(stderr, "bench: %-10s %10.1f ns/test on %zu grasps\n", k.name.c_str(), rows.back().ns_per_test, count);
   }
   // Filtered: the whole policy, fallbacks included, on prepared inputs.
   auto filtered_row = [&](const char* name, const auto& kernel, const auto& prepared) {
@@ -153,7 +170,8 @@ int bench_command(const Args& args) {
   // is the scaling to integers), and the reference.
   rows.push_back(time_kernel("ns", "exact", slow_n, 1, [&] {
     std::size_t c = 0;
-    for (std::size_t i = 0; i < slow_n; ++i) c += evaluate<precision::Exact>(NsKernel{}, grasps[i]) == Verdict::ForceClosure;
+    for (std::size_t i = 0; i < slow_n; ++i)
+      c += evaluate<precision::Exact>(NsKernel{}, grasps[i]) == Verdict::ForceClosure;
     return c;
   }));
   rows.push_back(time_kernel("ns-hom", "exact", slow_n, 1, [&] {
@@ -172,7 +190,7 @@ int bench_command(const Args& args) {
   // NS (mu = 1120/6351, their nine objects, their 2012 machine).
   auto paper_ratio = [](const Row& r) -> double {
     if (r.precision != "double") return 0;
-    static const std::pair<const char*, double> table[] = {{"ns", 1.0},   {"bm", 1.52},  {"llc", 2.13}, {"gjk", 8.13},
+    static const std::pair<const char*, double> table[] = {{"ns", 1.0},    {"bm", 1.52},  {"llc", 2.13}, {"gjk", 8.13},
                                                            {"liu", 28.07}, {"zc", 29.68}, {"zw", 45.81}};
     for (const auto& [name, ratio] : table)
       if (r.kernel == name) return ratio;
@@ -196,28 +214,25 @@ int bench_command(const Args& args) {
     std::printf("%s/%s %zu of %zu; ", r.kernel.c_str(), r.precision.c_str(), r.force_closure, r.grasps);
   std::printf("\n");
 
-  if (!csv_path.empty()) {
-    std::ofstream f(csv_path);
-    f << "kernel,precision,grasps,ns_per_test,ratio_to_ns_double,force_closure,fallbacks\n";
-    for (const Row& r : rows)
-      f << r.kernel << ',' << r.precision << ',' << r.grasps << ',' << r.ns_per_test << ','
-        << r.ns_per_test / base << ',' << r.force_closure << ',' << r.fallbacks << '\n';
-    if (!f) throw std::runtime_error("cannot write " + csv_path);
-  }
-  if (!json_path.empty()) {
-    std::ofstream f(json_path);
-    f << "{\"grasps\": " << n << ", \"seed\": " << seed << ", \"rows\": [";
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const Row& r = rows[i];
-      f << (i ? ", " : "") << "{\"kernel\": \"" << r.kernel << "\", \"precision\": \"" << r.precision
-        << "\", \"grasps\": " << r.grasps << ", \"ns_per_test\": " << r.ns_per_test
-        << ", \"ratio_to_ns_double\": " << r.ns_per_test / base << ", \"force_closure\": " << r.force_closure
-        << ", \"fallbacks\": " << r.fallbacks << "}";
-    }
-    f << "]}\n";
-    if (!f) throw std::runtime_error("cannot write " + json_path);
-  }
+  if (!o.csv_path.empty()) write_csv(o.csv_path, rows, base);
+  if (!o.json_path.empty()) write_json(o.json_path, rows, base, n, seed);
   return kExitOk;
+}
+
+}  // namespace
+
+void add_bench_command(CommandLine& cli) {
+  CLI::App* app = cli.add_command(
+      cli.root(), "bench", "time every kernel on seeded generic grasps (ns per test, ratios)", kDescription, kFooter);
+  auto o = std::make_shared<Options>();
+  add_integer(*app, "--n", o->n, 1, kMaxGrasps,
+              "generic grasps every fast kernel is timed on (default " + std::to_string(o->n) + ")");
+  add_integer(*app, "--slow-n", o->slow_n, 1, kMaxGrasps,
+              "the first M of them, for the slow kernels (default " + std::to_string(o->slow_n) + "; at most N)", "M");
+  add_seed(*app, o->seed, "seed of the grasps");
+  add_path(*app, "--json", o->json_path, "FILE", "also write the rows as JSON to FILE");
+  add_path(*app, "--csv", o->csv_path, "FILE", "also write the rows as CSV to FILE");
+  cli.on_run(app, [o] { return run_bench(*o); });
 }
 
 }  // namespace fc::cli

@@ -1,13 +1,14 @@
 // fcstudy classify: one verdict a grasp line, in input order.
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "corpus/grasps_io.hpp"
 #include "kernels/registry.hpp"
@@ -16,107 +17,41 @@ namespace fc::cli {
 
 namespace {
 
-const char* const kHelp =
-    "usage: fcstudy classify [--kernel NAME] [--precision P] [--stats] [--keep-going] FILE...|-\n"
-    "\n"
+const char* const kDescription =
     "Prints one verdict a grasp line, in order: 1 force closure, 0 not, ? undecided\n"
-    "(only the interval precision can be undecided). '-' reads standard input.\n"
-    "\n"
-    "  --kernel NAME    force-closure test (default ns; `fcstudy kernels` lists them)\n"
-    "  --precision P    double | interval | exact | filtered | mpfr:BITS (default filtered:\n"
-    "                   exact verdicts, interval-style filter first)\n"
-    "  --stats          on stderr: grasps, force-closure verdicts, undecided, filter\n"
-    "                   fallbacks, library precision errors (key=value lines)\n"
-    "  --keep-going     print '!' for a bad line and go on (exit status is still 2)\n"
-    "  --epsilon E      zc's termination tolerance (default 1e-6; zc only)\n"
-    "\n"
+    "(only the interval precision can be undecided). '-' reads standard input.";
+
+const char* const kFooter =
     "A bad line (wrong token count, unparsable number, NaN/inf, zero normal, mu <= 0,\n"
     "...) is reported as FILE:LINE: reason on stderr with exit status 2, and without\n"
-    "--keep-going no verdict at all is printed: all or nothing.\n";
+    "--keep-going no verdict at all is printed: all or nothing.";
 
 struct Options {
   std::string kernel = "ns";
-  std::string precision = "filtered";
+  PrecisionChoice precision{PrecisionChoice::Kind::Filtered};
   bool stats = false;
   bool keep_going = false;
-  std::string epsilon;  // empty: the kernel's default
+  double epsilon = 0;  // 0: not given, the kernel's default (a given one is > 0)
   std::vector<std::string> files;
 };
 
-// Returns false (after printing why) on a usage error.
-bool parse_options(const Args& args, Options& o, bool& help) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& into) {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "fcstudy classify: %s needs a value\n", a.c_str());
-        return false;
-      }
-      into = args[++i];
-      return true;
-    };
-    if (a == "--help" || a == "-h") {
-      help = true;
-    } else if (a == "--kernel") {
-      if (!value(o.kernel)) return false;
-    } else if (a.rfind("--kernel=", 0) == 0) {
-      o.kernel = a.substr(9);
-    } else if (a == "--precision") {
-      if (!value(o.precision)) return false;
-    } else if (a.rfind("--precision=", 0) == 0) {
-      o.precision = a.substr(12);
-    } else if (a == "--epsilon") {
-      if (!value(o.epsilon)) return false;
-    } else if (a == "--stats") {
-      o.stats = true;
-    } else if (a == "--keep-going") {
-      o.keep_going = true;
-    } else if (a.size() > 1 && a[0] == '-' && a != "-") {
-      std::fprintf(stderr, "fcstudy classify: unknown option '%s' (see --help)\n", a.c_str());
-      return false;
-    } else {
-      o.files.push_back(a);
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
-int classify_command(const Args& args) {
-  Options o;
-  bool help = false;
-  if (!parse_options(args, o, help)) return kExitBadInput;
-  if (help) {
-    std::fputs(kHelp, stdout);
-    return kExitOk;
-  }
+int run_classify(const Options& o) {
   if (o.files.empty()) {
     std::fputs("fcstudy classify: no input (name files, or - for standard input)\n", stderr);
     return kExitBadInput;
   }
-  std::string why;
-  const auto precision = parse_precision(o.precision, &why);
-  if (!precision) {
-    std::fprintf(stderr, "fcstudy classify: %s\n", why.c_str());
-    return kExitBadInput;
-  }
   KernelOptions options;
-  if (!o.epsilon.empty()) {
+  if (o.epsilon > 0) {
     if (o.kernel != "zc") {
       std::fprintf(stderr, "fcstudy classify: --epsilon applies to the zc kernel only\n");
       return kExitBadInput;
     }
-    char* end = nullptr;
-    options.zc_epsilon = std::strtod(o.epsilon.c_str(), &end);
-    if (end == o.epsilon.c_str() || *end != '\0' || !(options.zc_epsilon > 0) || options.zc_epsilon == HUGE_VAL) {
-      std::fprintf(stderr, "fcstudy classify: --epsilon must be a positive number, got '%s'\n", o.epsilon.c_str());
-      return kExitBadInput;
-    }
+    options.zc_epsilon = o.epsilon;
   }
+  const PrecisionChoice& precision = o.precision;
   std::optional<Classifier> classifier;
   try {
-    classifier.emplace(o.kernel, *precision, options);
+    classifier.emplace(o.kernel, precision, options);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "fcstudy classify: %s\n", e.what());
     return kExitBadInput;
@@ -157,17 +92,39 @@ int classify_command(const Args& args) {
   std::fwrite(out.data(), 1, out.size(), stdout);
   std::fflush(stdout);
   if (total > 0x3fff) progress.update(done);
+  progress.finish();
 
   if (o.stats) {
     const ClassifyStats& s = classifier->stats();
-    std::fprintf(stderr, "kernel=%s\nprecision=%s\ngrasps=%llu\nforce_closure=%llu\nundecided=%llu\n",
-                 o.kernel.c_str(), precision->name().c_str(), static_cast<unsigned long long>(s.grasps),
+    std::fprintf(stderr, "kernel=%s\nprecision=%s\ngrasps=%llu\nforce_closure=%llu\nundecided=%llu\n", o.kernel.c_str(),
+                 precision.name().c_str(), static_cast<unsigned long long>(s.grasps),
                  static_cast<unsigned long long>(s.force_closure), static_cast<unsigned long long>(s.undecided));
     std::fprintf(stderr, "filter_fallbacks=%llu\nlibrary_precision_errors=%llu\n",
                  static_cast<unsigned long long>(s.filter.fallbacks),
                  static_cast<unsigned long long>(s.library_precision_errors));
   }
   return any_error ? kExitBadInput : kExitOk;
+}
+
+}  // namespace
+
+void add_classify_command(CommandLine& cli) {
+  CLI::App* app = cli.add_command(
+      cli.root(), "classify", "one verdict a grasp line: 1 force closure, 0 not, ? undecided", kDescription, kFooter);
+  auto o = std::make_shared<Options>();
+  add_kernel(*app, "--kernel", o->kernel, "force-closure test (default ns; `fcstudy kernels` lists them)");
+  add_precision(*app, "--precision", o->precision,
+                "double | interval | exact | filtered | mpfr:BITS (default filtered:\n"
+                "exact verdicts, interval-style filter first)");
+  app->add_flag("--stats", o->stats,
+                "on stderr: grasps, force-closure verdicts, undecided, filter\n"
+                "fallbacks, library precision errors (key=value lines)");
+  app->add_flag("--keep-going", o->keep_going, "print '!' for a bad line and go on (exit status is still 2)");
+  add_positive_double(*app, "--epsilon", o->epsilon, "zc's termination tolerance, > 0 (default 1e-6; zc only)");
+  app->add_option("FILE", o->files, "grasp files (.grasps), '-' for standard input")
+      ->type_name("FILE")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cli.on_run(app, [o] { return run_classify(*o); });
 }
 
 }  // namespace fc::cli

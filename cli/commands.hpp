@@ -1,26 +1,20 @@
-// The subcommands of `fcstudy`; each takes the arguments after its name and
-// returns the process exit status (0 success, 1 failure, 2 bad input/usage).
+// The subcommands of `fcstudy`: each command file adds its command (options,
+// help, and the action that runs once the line is parsed) to the command
+// line. The action returns the process exit status: 0 success, 1 failure,
+// 2 bad input or usage.
 #pragma once
 
-#include <string>
-#include <vector>
+#include "cli/command_line.hpp"
 
 namespace fc::cli {
 
-using Args = std::vector<std::string>;
-
-int classify_command(const Args& args);
-int bench_command(const Args& args);
-int kernels_command(const Args& args);
-int reproduce_command(const Args& args);
-int corpus_command(const Args& args);
-int fuzz_command(const Args& args);
-int fuzz_report_command(const Args& args);  // `fcstudy fuzz report`
-int sweep_command(const Args& args);
-
-// Exit statuses shared by every subcommand.
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;
-constexpr int kExitBadInput = 2;
+void add_classify_command(CommandLine& cli);
+void add_kernels_command(CommandLine& cli);
+void add_bench_command(CommandLine& cli);
+void add_reproduce_command(CommandLine& cli);
+void add_corpus_command(CommandLine& cli);
+void add_fuzz_command(CommandLine& cli);
+void add_fuzz_report_command(CommandLine& cli, CLI::App& fuzz);  // `fcstudy fuzz report`
+void add_sweep_command(CommandLine& cli);
 
 }  // namespace fc::cli

@@ -1,14 +1,14 @@
 // fcstudy sweep: one kernel under MPFR at every precision of a range, its
-// error rate against the exact verdict per corpus family (issue 5). The work
-// and the writers are reports/precision_sweep; this file parses options.
+// error rate against the exact verdict per corpus family. The work
+// and the writers are reports/precision_sweep; this file declares the options.
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/option_values.hpp"
+#include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "corpus/degenerate_corpus.hpp"
 #include "kernels/registry.hpp"
@@ -20,10 +20,7 @@ namespace {
 
 const char* const kDefaultFamilies = "near:16,near:32,near:48,collinear,infinity,boundary,generic";
 
-const char* const kHelp =
-    "usage: fcstudy sweep [--kernel ns] [--bits 8..113] [--step 1] [--family F[,F...]]\n"
-    "                     [--n 2000] [--seed 1] [--threads 0] [-o DIR]\n"
-    "\n"
+const char* const kDescription =
     "Runs one kernel under MPFR at each precision of a range (every input number\n"
     "rounded to BITS bits, every operation rounded to BITS bits) on n grasps of each\n"
     "family, and counts its disagreements with the exact verdict (hull-exact, the\n"
@@ -31,21 +28,9 @@ const char* const kHelp =
     "Markdown report on stdout: a table per family, the error rate per precision\n"
     "(rows = bits, columns = families) and a generated text saying what each curve\n"
     "does. near:K (a degeneracy of fixed size 2^-K) should fall to zero once BITS is\n"
-    "well above K; an exact degeneracy has no size, and its curve need not fall.\n"
-    "\n"
-    "  --kernel NAME   a kernel with an MPFR build: ns, ns-hom, bm, llc, gjk (default ns)\n"
-    "  --bits LO..HI   precisions from LO to HI bits, 2 <= LO <= HI <= 100000, or one\n"
-    "                  number B for LO = HI = B (default 8..113)\n"
-    "  --step S        LO, LO+S, LO+2S, ... and always HI itself (default 1)\n"
-    "  --family LIST   comma-separated families, `all` for every one (default\n"
-    "                  near:16,near:32,near:48,collinear,infinity,boundary,generic;\n"
-    "                  `fcstudy corpus families` lists them; near:K, K = 1..1000)\n"
-    "  --n N           grasps a family, indices 0..N-1 of the corpus (default 2000)\n"
-    "  --seed S        corpus seed (default 1): the grasps of `fcstudy corpus gen`\n"
-    "  --threads T     worker threads, 0 = every core (default 0)\n"
-    "  -o DIR          also write DIR/sweep.md, sweep.csv, sweep.json, sweep.svg\n"
-    "                  (DIR is created if needed)\n"
-    "\n"
+    "well above K; an exact degeneracy has no size, and its curve need not fall.";
+
+const char* const kFooter =
     "Columns (sweep.csv, one row a family and precision):\n"
     "  kernel, family, bits      what was run\n"
     "  grasps                    grasps of the family (n)\n"
@@ -61,107 +46,38 @@ const char* const kHelp =
     "The Markdown cells are `rate% (errors)`; sweep.json also lists, per point, the\n"
     "least indices of wrong grasps (see them with `fcstudy corpus gen`).\n"
     "\n"
-    "Exit status: 0 done, 1 a file could not be written, 2 bad options.\n";
+    "Exit status: 0 done, 1 a file could not be written, 2 bad options.";
 
-// "LO..HI" or "B"; the range itself is checked by sweep_config_error, this
-// only reads two integers (bounded, so nothing overflows an int).
-bool parse_bit_range(const std::string& s, int& lo, int& hi) {
-  const std::size_t dots = s.find("..");
-  long long a = 0, b = 0;
-  if (dots == std::string::npos) {
-    if (!parse_count(s, 0, 1000000000, a)) return false;
-    b = a;
-  } else if (!parse_count(s.substr(0, dots), 0, 1000000000, a) || !parse_count(s.substr(dots + 2), 0, 1000000000, b)) {
-    return false;
-  }
-  lo = static_cast<int>(a);
-  hi = static_cast<int>(b);
-  return true;
+// parse_precision's range for mpfr:BITS, which the sweep runs.
+constexpr int kMinBits = 2, kMaxBits = 100000;
+
+// "LO..HI" or "B" (LO = HI = B), 2 <= LO <= HI <= 100000; "" or why not.
+std::string read_bit_range(const std::string& text, SweepConfig& c) {
+  const std::size_t dots = text.find("..");
+  const std::string lo_text = text.substr(0, dots);
+  const std::string hi_text = dots == std::string::npos ? lo_text : text.substr(dots + 2);
+  const auto lo = parse_integer(lo_text, kMinBits, kMaxBits), hi = parse_integer(hi_text, kMinBits, kMaxBits);
+  if (!lo || !hi || *lo > *hi) return "'" + text + "' is not LO..HI (integers, 2 <= LO <= HI <= 100000) or B";
+  c.bits_lo = static_cast<int>(*lo);
+  c.bits_hi = static_cast<int>(*hi);
+  return std::string();
 }
+
+struct Options {
+  SweepConfig config;
+  std::string output;
+  Options() {
+    std::string why;
+    config.families = *parse_family_list(kDefaultFamilies, &why);
+  }
+};
 
 constexpr const char* kMe = "fcstudy sweep";
 
-}  // namespace
-
-int sweep_command(const Args& args) {
-  SweepConfig config;
-  std::string families = kDefaultFamilies, output;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string a = args[i], v;
-    bool has_value = false;
-    if (a.size() > 2 && a[0] == '-' && a[1] == '-' && a.find('=') != std::string::npos) {  // --opt=value
-      v = a.substr(a.find('=') + 1);
-      a = a.substr(0, a.find('='));
-      has_value = true;
-    }
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return kExitOk;
-    }
-    if (a != "--kernel" && a != "--bits" && a != "--step" && a != "--family" && a != "--families" && a != "--n" &&
-        a != "--seed" && a != "--threads" && a != "-o" && a != "--output") {
-      std::fprintf(stderr, "%s: unknown option '%s' (see --help)\n", kMe, a.c_str());
-      return kExitBadInput;
-    }
-    if (!has_value) {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "%s: %s needs a value (see --help)\n", kMe, a.c_str());
-        return kExitBadInput;
-      }
-      v = args[++i];
-    }
-    long long x = 0;
-    if (a == "--kernel") {
-      config.kernel = v;
-    } else if (a == "--bits") {
-      if (!parse_bit_range(v, config.bits_lo, config.bits_hi)) {
-        std::fprintf(stderr, "%s: bad value '%s' for --bits: LO..HI (integers, 2 <= LO <= HI <= 100000) or B\n", kMe,
-                     v.c_str());
-        return kExitBadInput;
-      }
-    } else if (a == "--step") {
-      if (!parse_count(v, 1, 100000, x)) {
-        std::fprintf(stderr, "%s: bad value '%s' for --step: an integer from 1 to 100000\n", kMe, v.c_str());
-        return kExitBadInput;
-      }
-      config.bits_step = static_cast<int>(x);
-    } else if (a == "--family" || a == "--families") {
-      families = v;
-    } else if (a == "--n") {
-      if (!parse_count(v, 1, 1000000, x)) {
-        std::fprintf(stderr, "%s: bad value '%s' for --n: an integer from 1 to 1000000\n", kMe, v.c_str());
-        return kExitBadInput;
-      }
-      config.n = static_cast<std::uint64_t>(x);
-    } else if (a == "--seed") {
-      if (!parse_count(v, 0, 0x7fffffffffffffffLL, x)) {
-        std::fprintf(stderr, "%s: bad value '%s' for --seed: a non-negative integer\n", kMe, v.c_str());
-        return kExitBadInput;
-      }
-      config.seed = static_cast<std::uint64_t>(x);
-    } else if (a == "--threads") {
-      if (!parse_count(v, 0, 1024, x)) {
-        std::fprintf(stderr, "%s: bad value '%s' for --threads: an integer from 0 (every core) to 1024\n", kMe,
-                     v.c_str());
-        return kExitBadInput;
-      }
-      config.threads = static_cast<int>(x);
-    } else {
-      if (v.empty()) {
-        std::fprintf(stderr, "%s: empty directory name for %s\n", kMe, a.c_str());
-        return kExitBadInput;
-      }
-      output = v;
-    }
-  }
-  std::string why;
-  const auto specs = parse_family_list(families, &why);
-  if (!specs) {
-    std::fprintf(stderr, "%s: bad --family: %s\n", kMe, why.c_str());
-    return kExitBadInput;
-  }
-  config.families = *specs;
-  why = sweep_config_error(config);
+int run_sweep(Options& o) {
+  SweepConfig& config = o.config;
+  const std::string& output = o.output;
+  const std::string why = sweep_config_error(config);
   if (!why.empty()) {
     std::fprintf(stderr, "%s: %s\n", kMe, why.c_str());
     return kExitBadInput;
@@ -170,6 +86,7 @@ int sweep_command(const Args& args) {
   Progress progress("sweep (grasps, every precision each)", config.n * config.families.size());
   const SweepResult result =
       run_precision_sweep(config, [&](std::uint64_t done, std::uint64_t) { progress.update(done); });
+  progress.finish();
   write_sweep_markdown(std::cout, result);
   std::cout.flush();
   if (!std::cout) {
@@ -186,6 +103,31 @@ int sweep_command(const Args& args) {
     }
   }
   return kExitOk;
+}
+
+}  // namespace
+
+void add_sweep_command(CommandLine& cli) {
+  CLI::App* app =
+      cli.add_command(cli.root(), "sweep", "NS under mpfr at each precision in a range: error rate against exact",
+                      kDescription, kFooter);
+  auto o = std::make_shared<Options>();
+  SweepConfig& c = o->config;
+  add_kernel(*app, "--kernel", c.kernel, "a kernel with an MPFR build: ns, ns-hom, bm, llc, gjk (default ns)");
+  add_value(*app, "--bits", "LO..HI",
+            "precisions from LO to HI bits, 2 <= LO <= HI <= 100000, or one\n"
+            "number B for LO = HI = B (default 8..113)",
+            [o](const std::string& text) { return read_bit_range(text, o->config); });
+  add_integer(*app, "--step", c.bits_step, 1, 100000, "LO, LO+S, LO+2S, ... and always HI itself (default 1)", "S");
+  add_family_list(*app, "--family,--families", c.families,
+                  std::string("comma-separated families, `all` for every one (default\n") + kDefaultFamilies +
+                      ";\n`fcstudy corpus families` lists them; near:K, K = 1..1000)");
+  add_integer(*app, "--n", c.n, 1, 1000000, "grasps a family, indices 0..N-1 of the corpus (default 2000)");
+  add_seed(*app, c.seed, "corpus seed: the grasps of `fcstudy corpus gen`");
+  add_threads(*app, c.threads);
+  add_path(*app, "-o,--output", o->output, "DIR",
+           "also write DIR/sweep.md, sweep.csv, sweep.json, sweep.svg\n(DIR is created if needed)");
+  cli.on_run(app, [o] { return run_sweep(*o); });
 }
 
 }  // namespace fc::cli
