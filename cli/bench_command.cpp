@@ -230,8 +230,8 @@ void add_bench_command(CommandLine& cli) {
   add_integer(*app, "--slow-n", o->slow_n, 1, kMaxGrasps,
               "the first M of them, for the slow kernels (default " + std::to_string(o->slow_n) + "; at most N)", "M");
   add_seed(*app, o->seed, "seed of the grasps");
-  add_path(*app, "--json", o->json_path, "FILE", "also write the rows as JSON to FILE");
-  add_path(*app, "--csv", o->csv_path, "FILE", "also write the rows as CSV to FILE");
+  add_path(*app, "--json", o->json_path, "FILE", "also write the rows as JSON to FILE (default: no JSON file)");
+  add_path(*app, "--csv", o->csv_path, "FILE", "also write the rows as CSV to FILE (default: no CSV file)");
   cli.on_run(app, [o] { return run_bench(*o); });
 }
 

@@ -11,8 +11,8 @@ namespace {
 constexpr const char* kHelpFlag = "-h,--help";
 constexpr std::size_t kHelpColumn = 26;
 
-// CLI11's messages are single lines but for a few multi-line ones (an
-// option's several requirements); one line is what scripts and people grep.
+// Should a CLI11 message hold a line break, it is folded: one line is what
+// scripts and people grep.
 std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
@@ -35,7 +35,9 @@ class HelpFormatter : public CLI::Formatter {
   // Only the value's placeholder: required options, defaults and exclusions
   // are said in each option's description, in words.
   std::string make_option_opts(const CLI::Option* opt) const override {
-    return opt->get_type_size() != 0 && !opt->get_type_name().empty() ? " " + opt->get_type_name() : std::string();
+    // (A positional's name is its placeholder already.)
+    const bool shown = !opt->get_positional() && opt->get_type_size() != 0 && !opt->get_type_name().empty();
+    return shown ? " " + opt->get_type_name() : std::string();
   }
   std::string make_subcommand(const CLI::App* sub) const override {
     const auto summary = summaries.find(sub);

@@ -63,22 +63,25 @@ void add_fuzz_report_command(CommandLine& cli, CLI::App& fuzz) {
                                   kDescription, kFooter);
   auto o = std::make_shared<Options>();
   FuzzReportConfig& c = o->config;
-  add_kernel_list(*app, "--kernels", c.kernels, "default: every kernel but hull-exact (see fcstudy kernels)");
-  add_value(*app, "--precisions", "LIST", "default: double,interval,filtered,exact (those four only)",
-            [o](const std::string& text) {
-              std::vector<PrecisionChoice::Kind> kinds;
-              for (const std::string& p : split_commas(text)) {
-                std::string why;
-                const auto choice = parse_precision(p, &why);
-                if (!choice) return why;
-                if (choice->kind == PrecisionChoice::Kind::Mpfr)
-                  return "'" + p + "' is not one of double, interval, filtered, exact (the report's precisions)";
-                kinds.push_back(choice->kind);
-              }
-              o->config.precisions = kinds;
-              return std::string();
-            });
-  add_family_list(*app, "--family", c.families, "default: all");
+  add_kernel_list(*app, "--kernels", c.kernels,
+                  "kernels to run, comma-separated (default: every kernel but hull-exact;\nsee `fcstudy kernels`)");
+  add_value(
+      *app, "--precisions", "LIST",
+      "precisions to run each in, comma-separated, among double, interval,\nfiltered, exact (default: those four)",
+      [o](const std::string& text) {
+        std::vector<PrecisionChoice::Kind> kinds;
+        for (const std::string& p : split_commas(text)) {
+          std::string why;
+          const auto choice = parse_precision(p, &why);
+          if (!choice) return why;
+          if (choice->kind == PrecisionChoice::Kind::Mpfr)
+            return "'" + p + "' is not one of double, interval, filtered, exact (the report's precisions)";
+          kinds.push_back(choice->kind);
+        }
+        o->config.precisions = kinds;
+        return std::string();
+      });
+  add_family_list(*app, "--family", c.families, "families, comma-separated, `all` for every one (default all)");
   add_integer(*app, "--n", c.n, 1, 10000000, "grasps a family, 1 to 10000000 (default " + std::to_string(c.n) + ")");
   add_seed(*app, c.seed, "corpus seed");
   add_threads(*app, c.threads);

@@ -29,9 +29,8 @@ class Progress {
   void restart(std::string label, std::uint64_t total) {
     label_ = std::move(label);
     total_ = total;
-    start_ = Clock::now();
-    drawn_ = Clock::time_point{};
-    last_done_ = UINT64_MAX;  // nothing of this stage drawn yet
+    start_ = drawn_ = Clock::now();  // the first draw waits too: a rate needs some time
+    last_done_ = UINT64_MAX;         // nothing of this stage drawn yet
   }
 
   // Redraws at most every 250 ms, and always once the stage is done.
