@@ -24,6 +24,8 @@ pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 find_package(OpenMP REQUIRED)  # the study runs its triples on every core
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 CONFIG REQUIRED)          # the command line's option parser
+find_package(nlohmann_json CONFIG REQUIRED)  # every JSON file the tool writes
 # GLPK ships no CMake or pkg-config file on Debian: find it by hand.
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
@@ -76,7 +78,7 @@ add_executable(fcstudy ${FC_CLI_SOURCES})
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/layers/cli)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/cli ${PROJECT_BINARY_DIR}/layers/cli/cli SYMBOLIC)
 target_include_directories(fcstudy PRIVATE ${PROJECT_BINARY_DIR}/layers/cli)
-target_link_libraries(fcstudy PRIVATE fc)
+target_link_libraries(fcstudy PRIVATE fc CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 install(TARGETS fc ${FC_LAYER_TARGETS} EXPORT fcstudyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fcstudy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
