@@ -22,6 +22,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # the 6D wrench vectors of kernels/3d/
 find_package(OpenMP REQUIRED)  # the study runs its triples on every core
 # GLPK ships no CMake or pkg-config file on Debian: find it by hand.
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
@@ -49,7 +50,7 @@ target_include_directories(fc PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fcstudy>)
 target_include_directories(fc PRIVATE ${GLPK_INCLUDE_DIR})
 target_link_libraries(fc PUBLIC CGAL::CGAL PkgConfig::GMP PkgConfig::MPFR Qhull::qhull_r PkgConfig::CCD
-                      ${GLPK_LIBRARY} OpenMP::OpenMP_CXX)
+                      ${GLPK_LIBRARY} OpenMP::OpenMP_CXX Eigen3::Eigen)
 # Results must not depend on the compiler's FMA choices; CGAL's intervals need
 # GCC to respect the rounding mode they set.
 target_compile_options(fc PUBLIC -ffp-contract=off
