@@ -19,12 +19,26 @@ double dot6(const double* a, const double* b) {
 }
 
 // Is the hull of the wrenches full-dimensional? Cholesky with diagonal
-// pivoting of the scatter matrix about the centroid (see zc6.hpp).
+// pivoting of the scatter matrix about the centroid (see zc6.hpp), in units
+// where the largest force and torque deviations are about 1 (powers of two:
+// flatness does not depend on units, and torques ~1e4 times the forces would
+// otherwise sink the force widths below the tolerance).
 bool full_dimensional(const Wrench6d* w, std::size_t n, const double* c) {
+  double F = 0.0, T = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int r = 0; r < 3; ++r) {
+      F = std::fmax(F, std::fabs(w[i][r] - c[r]));
+      T = std::fmax(T, std::fabs(w[i][r + 3] - c[r + 3]));
+    }
+  if (!(sign(F) > 0) || !(sign(T) > 0)) return false;  // forces or torques all equal: flat
+  const double force_unit = std::ldexp(1.0, -std::ilogb(F)), torque_unit = std::ldexp(1.0, -std::ilogb(T));
   double m[kWrenchDim6][kWrenchDim6] = {};
   for (std::size_t i = 0; i < n; ++i) {
     double a[kWrenchDim6];
-    for (int r = 0; r < kWrenchDim6; ++r) a[r] = w[i][r] - c[r];
+    for (int r = 0; r < 3; ++r) {
+      a[r] = force_unit * (w[i][r] - c[r]);
+      a[r + 3] = torque_unit * (w[i][r + 3] - c[r + 3]);
+    }
     for (int r = 0; r < kWrenchDim6; ++r)
       for (int s = r; s < kWrenchDim6; ++s) m[r][s] += a[r] * a[s];
   }
@@ -32,7 +46,6 @@ bool full_dimensional(const Wrench6d* w, std::size_t n, const double* c) {
     for (int s = 0; s < r; ++s) m[r][s] = m[s][r];
   double trace = 0.0;
   for (int r = 0; r < kWrenchDim6; ++r) trace += m[r][r];
-  if (!(sign(trace) > 0)) return false;  // all wrenches equal
   const double floor = kZc6RankTolerance * trace;
   bool used[kWrenchDim6] = {};
   for (int step = 0; step < kWrenchDim6; ++step) {

@@ -27,12 +27,14 @@
 //   The planar kernel compares the largest |det| of wrench triples with the
 //   spread; over 48 wrenches in R^6 that is C(48, 6) = 12 million 6x6
 //   determinants, so instead: the scatter matrix M = sum_i (w_i - c)(w_i - c)^T
-//   is factored by Cholesky with diagonal pivoting, and H is full-dimensional
-//   iff the sixth pivot (the mean-square width of the wrenches in the
-//   thinnest direction left, times n) exceeds kZc6RankTolerance * trace(M).
-//   A flat hull leaves a pivot at the rounding floor (~1e-15 trace M); the
-//   thinnest genuine hulls we met (mu = 1/100, or radius 1e4 objects with
-//   torques ~1e4 times some force widths) stay above 1e-9. If c = O
+//   is factored by Cholesky with diagonal pivoting, in units where the
+//   largest force and torque deviations are about 1 (powers of two), and H
+//   is full-dimensional iff the sixth pivot (n times the mean-square width
+//   of the wrenches in the thinnest direction left) exceeds
+//   kZc6RankTolerance * trace(M). A flat hull leaves that pivot at the
+//   rounding floor (~1e-15 trace M, or 0); on 2,000 generic sphere grasps
+//   for each radius 1, 100, 1e4 and mu 1/100, 1120/6351, 1 the smallest
+//   was 2.7e-8 trace M (without the units, 1e-13 at radius 1e4). If c = O
 //   exactly, FC iff H is full-dimensional.
 //
 // What it cannot distinguish (the planar kernel's notes apply): X is found
@@ -60,7 +62,8 @@ namespace fc {
 // values begin to err on generic 6D grasps.
 inline constexpr double kZc6DefaultEpsilon = 1e-6;
 inline constexpr int kZc6MaxDistanceComputations = 64;
-// Gilbert runs in R^6 take more support steps than in R^3 (up to ~40 seen).
+// A guard: a whole ray shoot took at most 66 support steps over all its
+// Gilbert runs on 4,000 generic sphere grasps (mu 1120/6351 and 1).
 inline constexpr int kZc6MaxGilbertIterations = 256;
 inline constexpr double kZc6RankTolerance = 1e-12;
 
