@@ -43,9 +43,11 @@
 // dropped it at once) and the iteration cap. Both answer NOT FC: no
 // separating axis was found, but neither was an enclosure.
 //
-// Cost: about 1 to 2 us a test on 48 wrenches (three 16-sided pyramids) once
-// the wrenches are computed; computing them (primitive_wrenches6: 48 sines
-// and cosines) costs about as much again. Thread safe: no shared state.
+// Cost (thread CPU time, 10,000 generic sphere grasps of 48 wrenches, a
+// loaded 2-core machine): about 2 us a test once the wrenches are computed,
+// where the planar GJK takes 180-250 ns a circle grasp; computing the
+// wrenches (primitive_wrenches6: rationals to double, 48 sines and cosines,
+// allocation) costs 4 to 12 us more. Thread safe: no shared state.
 #pragma once
 
 #include <cstddef>

@@ -64,7 +64,7 @@ class Gjk6Simplex {
   enum class AddResult {
     Moved,       // v' computed; W replaced
     Dependent,   // rounding only: y in aff(W) as far as double can tell; W unchanged
-    NoProgress,  // rounding only: the new point was dropped at once; W unchanged
+    NoProgress,  // rounding only: the new point was dropped at once (W unchanged)
   };
 
   int size() const { return k_; }
@@ -125,6 +125,9 @@ class Gjk6Simplex {
       for (int i = 0; i < k_; ++i) lambda_[i] += theta * (alpha[i] - lambda_[i]);
       lambda_[worst] = 0.0;
       drop_nonpositive();
+      // The weights still sum to 1, so some point is left; only a rounding
+      // disaster could empty S, and then there is no point to return.
+      if (k_ == 0) return AddResult::NoProgress;
     }
   }
 
