@@ -24,6 +24,7 @@ pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 find_package(OpenMP REQUIRED)  # the study runs its triples on every core
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)  # every JSON file the library writes
 # GLPK ships no CMake or pkg-config file on Debian: find it by hand.
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
@@ -58,8 +59,12 @@ target_include_directories(fc_predicates PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 fc_layer(corpus DEPS fc_predicates fc_support)
 fc_layer(kernels DEPS fc_corpus fc_predicates Qhull::qhull_r PkgConfig::CCD ${GLPK_LIBRARY})
 target_include_directories(fc_kernels PRIVATE ${GLPK_INCLUDE_DIR})
-fc_layer(fuzz DEPS fc_kernels fc_support EXCLUDE harnesses)
-fc_layer(reports DEPS fc_kernels fc_support)
+# nlohmann-json is header-only and used by the writers' .cpp files (through
+# support/json_text.hpp, which no other header includes) and by the tests
+# that parse their output: a build-tree link only, so a project using the
+# installed library does not need it.
+fc_layer(fuzz DEPS fc_kernels fc_support $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> EXCLUDE harnesses)
+fc_layer(reports DEPS fc_kernels fc_support $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # `fc`: the whole library, as another project links it (fcstudy::fc).
 add_library(fc INTERFACE)

@@ -9,11 +9,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "support/durable_file.hpp"
 #include "fuzz/findings_file.hpp"
 #include "fuzz/shrink.hpp"
-#include "support/parallel.hpp"
 #include "kernels/error_cause.hpp"
+#include "support/durable_file.hpp"
+#include "support/json_text.hpp"
+#include "support/output_dir.hpp"
+#include "support/parallel.hpp"
 
 namespace fc {
 
@@ -109,20 +111,25 @@ CampaignState start_or_resume(const CampaignConfig& config, const CampaignFiles&
   return s;
 }
 
-std::string rate(std::uint64_t part, std::uint64_t whole) {
-  std::ostringstream s;
-  s.precision(6);
-  s << (whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole));
-  return s.str();
+double rate(std::uint64_t part, std::uint64_t whole) {
+  return whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole);
 }
 
-void json_tally(std::ostream& out, const FamilyTally& t) {
-  out << "\"tested\": " << t.tested << ", \"disagreements\": " << t.disagreements
-      << ", \"rate\": " << rate(t.disagreements, t.tested) << ", \"false_force_closure\": " << t.false_force_closure
-      << ", \"missed_force_closure\": " << t.missed_force_closure << ", \"undecided\": " << t.undecided
-      << ", \"input_rounding\": " << t.input_rounding << ", \"exact_force_closure\": " << t.exact_force_closure << ", \"filter_evaluations\": "
-      << t.filter.evaluations << ", \"filter_fallbacks\": " << t.filter.fallbacks
-      << ", \"fallback_rate\": " << rate(t.filter.fallbacks, t.filter.evaluations) << ", \"shrunk\": " << t.shrunk;
+// A tally's fields, after those `fields` already holds (the family's name).
+Json tally_json(const FamilyTally& t, Json fields = Json::object()) {
+  fields["tested"] = t.tested;
+  fields["disagreements"] = t.disagreements;
+  fields["rate"] = rate(t.disagreements, t.tested);
+  fields["false_force_closure"] = t.false_force_closure;
+  fields["missed_force_closure"] = t.missed_force_closure;
+  fields["undecided"] = t.undecided;
+  fields["input_rounding"] = t.input_rounding;
+  fields["exact_force_closure"] = t.exact_force_closure;
+  fields["filter_evaluations"] = t.filter.evaluations;
+  fields["filter_fallbacks"] = t.filter.fallbacks;
+  fields["fallback_rate"] = rate(t.filter.fallbacks, t.filter.evaluations);
+  fields["shrunk"] = t.shrunk;
+  return fields;
 }
 
 }  // namespace
@@ -130,11 +137,10 @@ void json_tally(std::ostream& out, const FamilyTally& t) {
 CampaignFiles CampaignFiles::in(const std::string& dir, const std::string& checkpoint) {
   const std::filesystem::path d(dir);
   CampaignFiles f;
+  f.dir = dir;
   f.checkpoint = checkpoint.empty() ? (d / "checkpoint").string() : checkpoint;
   f.disagreements = (d / "disagreements.grasps").string();
   f.shrunk = (d / "shrunk.grasps").string();
-  f.summary_json = (d / "summary.json").string();
-  f.summary_txt = (d / "summary.txt").string();
   return f;
 }
 
@@ -183,6 +189,7 @@ CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& file
   Classifier(config.reference, kExact);
   if (config.families.empty()) throw std::invalid_argument("a campaign needs at least one family");
 
+  const OutputDir campaign_dir(files.dir);  // made now: a directory that cannot be is an error before any work
   CampaignRun run;
   run.state = start_or_resume(config, files, run.resumed);
   CampaignState& s = run.state;
@@ -245,18 +252,21 @@ CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& file
 void write_summary_json(std::ostream& out, const CampaignState& s) {
   const CampaignConfig& c = s.config;
   const auto [lo, hi] = shard_range(c.n, c.shard);
-  out << "{\n  \"campaign\": {\"kernel\": \"" << c.kernel << "\", \"precision\": \"" << c.precision.name()
-      << "\", \"reference\": \"" << c.reference << "\", \"seed\": " << c.seed << ", \"n\": " << c.n
-      << ", \"shard\": \"" << c.shard.name() << "\", \"indices\": [" << lo << ", " << hi
-      << "], \"complete\": " << (s.complete() ? "true" : "false") << "},\n  \"families\": [\n";
-  for (std::size_t i = 0; i < s.families.size(); ++i) {
-    out << "    {\"family\": \"" << c.families[i].name() << "\", ";
-    json_tally(out, s.families[i]);
-    out << "}" << (i + 1 < s.families.size() ? "," : "") << "\n";
-  }
-  out << "  ],\n  \"total\": {";
-  json_tally(out, s.total());
-  out << "},\n  \"seconds\": " << s.seconds << "\n}\n";
+  Json campaign = {{"kernel", c.kernel},
+                   {"precision", c.precision.name()},
+                   {"reference", c.reference},
+                   {"seed", c.seed},
+                   {"n", c.n},
+                   {"shard", c.shard.name()},
+                   {"indices", {lo, hi}},
+                   {"complete", s.complete()}};
+  Json families = Json::array();
+  for (std::size_t i = 0; i < s.families.size(); ++i)
+    families.push_back(tally_json(s.families[i], {{"family", c.families[i].name()}}));
+  out << json_text({{"campaign", std::move(campaign)},
+                    {"families", std::move(families)},
+                    {"total", tally_json(s.total())},
+                    {"seconds", s.seconds}});
 }
 
 void write_summary_text(std::ostream& out, const CampaignState& s) {
@@ -295,8 +305,9 @@ void write_summaries(const CampaignState& s, const CampaignFiles& files) {
   std::ostringstream json, text;
   write_summary_json(json, s);
   write_summary_text(text, s);
-  write_file_atomically(files.summary_json, json.str());
-  write_file_atomically(files.summary_txt, text.str());
+  OutputDir out(files.dir);
+  out.write("summary.json", json.str());
+  out.write("summary.txt", text.str());
 }
 
 }  // namespace fc

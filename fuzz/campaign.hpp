@@ -28,7 +28,8 @@
 namespace fc {
 
 struct CampaignFiles {
-  std::string checkpoint, disagreements, shrunk, summary_json, summary_txt;
+  std::string dir;  // the campaign directory: the summaries go here (write_summaries)
+  std::string checkpoint, disagreements, shrunk;
   // The files in `dir`; a non-empty `checkpoint` overrides where the state goes.
   static CampaignFiles in(const std::string& dir, const std::string& checkpoint = "");
 };
@@ -52,7 +53,8 @@ struct CampaignRun {
 CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& files,
                          const std::function<void(const CampaignProgress&)>& progress = {});
 
-// The summaries of a state, as run_campaign and the merge write them.
+// The summaries of a state, as run_campaign and the merge write them:
+// summary.json and summary.txt in files.dir (created if needed).
 void write_summary_json(std::ostream& out, const CampaignState& s);
 void write_summary_text(std::ostream& out, const CampaignState& s);
 void write_summaries(const CampaignState& s, const CampaignFiles& files);

@@ -4,15 +4,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
-#include "support/durable_file.hpp"
+#include "support/json_text.hpp"
+#include "support/output_dir.hpp"
 #include "support/parallel.hpp"
 #include "support/svg.hpp"
+#include "support/text_formats.hpp"
 
 namespace fc {
 
@@ -232,11 +232,11 @@ void write_fuzz_report_csv(std::ostream& out, const FuzzReport& r) {
          "filtered_over_double\n";
   for (const FuzzReportCell& c : r.cells) {
     const FamilyTally& t = c.tally;
-    out << c.kernel << ',' << c.precision.name() << ',' << r.families[c.family].name() << ',' << t.tested << ','
-        << t.disagreements << ',' << rate(t.disagreements, t.tested) << ',' << t.false_force_closure << ','
-        << t.missed_force_closure << ',' << t.undecided << ',' << t.exact_force_closure << ','
-        << t.filter.evaluations << ',' << t.filter.fallbacks << ',' << rate(t.filter.fallbacks, t.filter.evaluations)
-        << ',';
+    out << csv_field(c.kernel) << ',' << csv_field(c.precision.name()) << ',' << csv_field(r.families[c.family].name())
+        << ',' << t.tested << ',' << t.disagreements << ',' << rate(t.disagreements, t.tested) << ','
+        << t.false_force_closure << ',' << t.missed_force_closure << ',' << t.undecided << ','
+        << t.exact_force_closure << ',' << t.filter.evaluations << ',' << t.filter.fallbacks << ','
+        << rate(t.filter.fallbacks, t.filter.evaluations) << ',';
     const FuzzReportCost* k = c.precision.kind == Kind::Filtered ? find_cost(r, c.kernel, c.family) : nullptr;
     if (k) out << k->cost.double_ns << ',' << k->cost.filtered_ns << ',' << k->cost.ratio();
     else out << ",,";
@@ -245,28 +245,38 @@ void write_fuzz_report_csv(std::ostream& out, const FuzzReport& r) {
 }
 
 void write_fuzz_report_json(std::ostream& out, const FuzzReport& r) {
-  out << "{\n  \"reference\": \"" << r.config.reference << "\", \"n\": " << r.config.n << ", \"seed\": " << r.config.seed
-      << ", \"seconds\": " << r.seconds << ",\n  \"families\": [";
+  Json families = Json::array();
   for (std::size_t f = 0; f < r.families.size(); ++f)
-    out << (f ? ", " : "") << "{\"family\": \"" << r.families[f].name()
-        << "\", \"exact_force_closure\": " << r.exact_force_closure[f] << "}";
-  out << "],\n  \"cells\": [\n";
-  for (std::size_t i = 0; i < r.cells.size(); ++i) {
-    const FuzzReportCell& c = r.cells[i];
+    families.push_back({{"family", r.families[f].name()}, {"exact_force_closure", r.exact_force_closure[f]}});
+  Json cells = Json::array();
+  for (const FuzzReportCell& c : r.cells) {
     const FamilyTally& t = c.tally;
-    out << "    {\"kernel\": \"" << c.kernel << "\", \"precision\": \"" << c.precision.name() << "\", \"family\": \""
-        << r.families[c.family].name() << "\", \"tested\": " << t.tested << ", \"disagreements\": " << t.disagreements
-        << ", \"rate\": " << rate(t.disagreements, t.tested) << ", \"false_force_closure\": " << t.false_force_closure
-        << ", \"missed_force_closure\": " << t.missed_force_closure << ", \"undecided\": " << t.undecided
-        << ", \"filter_evaluations\": " << t.filter.evaluations << ", \"filter_fallbacks\": " << t.filter.fallbacks
-        << ", \"seconds\": " << c.seconds;
-    const FuzzReportCost* k = c.precision.kind == Kind::Filtered ? find_cost(r, c.kernel, c.family) : nullptr;
-    if (k)
-      out << ", \"double_ns\": " << k->cost.double_ns << ", \"filtered_ns\": " << k->cost.filtered_ns
-          << ", \"filtered_over_double\": " << k->cost.ratio();
-    out << "}" << (i + 1 < r.cells.size() ? "," : "") << '\n';
+    Json cell = {{"kernel", c.kernel},
+                 {"precision", c.precision.name()},
+                 {"family", r.families[c.family].name()},
+                 {"tested", t.tested},
+                 {"disagreements", t.disagreements},
+                 {"rate", rate(t.disagreements, t.tested)},
+                 {"false_force_closure", t.false_force_closure},
+                 {"missed_force_closure", t.missed_force_closure},
+                 {"undecided", t.undecided},
+                 {"filter_evaluations", t.filter.evaluations},
+                 {"filter_fallbacks", t.filter.fallbacks},
+                 {"seconds", c.seconds}};
+    // The cost only where it was measured: filtered builds of the timed kernels.
+    if (const FuzzReportCost* k = c.precision.kind == Kind::Filtered ? find_cost(r, c.kernel, c.family) : nullptr) {
+      cell["double_ns"] = k->cost.double_ns;
+      cell["filtered_ns"] = k->cost.filtered_ns;
+      cell["filtered_over_double"] = k->cost.ratio();
+    }
+    cells.push_back(std::move(cell));
   }
-  out << "  ]\n}\n";
+  out << json_text({{"reference", r.config.reference},
+                    {"n", r.config.n},
+                    {"seed", r.config.seed},
+                    {"seconds", r.seconds},
+                    {"families", std::move(families)},
+                    {"cells", std::move(cells)}});
 }
 
 std::string fuzz_report_svg(const FuzzReport& r) {
@@ -318,22 +328,16 @@ std::string fuzz_report_svg(const FuzzReport& r) {
 }
 
 std::vector<std::string> write_fuzz_report(const FuzzReport& r, const std::string& dir) {
-  const std::filesystem::path d(dir);
-  std::vector<std::string> paths;
-  auto save = [&](const char* name, const std::string& content) {
-    const std::string path = (d / name).string();
-    write_file_atomically(path, content);
-    paths.push_back(path);
-  };
+  OutputDir out(dir);
   std::ostringstream md, csv, json;
   write_fuzz_report_markdown(md, r);
   write_fuzz_report_csv(csv, r);
   write_fuzz_report_json(json, r);
-  save("fuzz_report.md", md.str());
-  save("fuzz_report.csv", csv.str());
-  save("fuzz_report.json", json.str());
-  save("fuzz_report.svg", fuzz_report_svg(r));
-  return paths;
+  out.write("fuzz_report.md", md.str());
+  out.write("fuzz_report.csv", csv.str());
+  out.write("fuzz_report.json", json.str());
+  out.write("fuzz_report.svg", fuzz_report_svg(r));
+  return out.written();
 }
 
 }  // namespace fc

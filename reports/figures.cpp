@@ -3,18 +3,15 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <limits>
-#include <stdexcept>
 
-#include "corpus/test_objects.hpp"
-#include "kernels/cone_grasp.hpp"
-#include "kernels/error_cause.hpp"
-#include "kernels/hull_exact.hpp"
-#include "kernels/ns/ns.hpp"
-#include "reports/study_output.hpp"
+#include "reports/figure_parts.hpp"
+#include "reports/study_measures.hpp"
+#include "support/output_dir.hpp"
+#include "support/text_formats.hpp"
 
 namespace fc {
+
+using namespace figure;
 
 namespace {
 
@@ -24,88 +21,6 @@ const char* const kMuColours[] = {"#4477aa", "#ee6677", "#228833", "#ccbb44", "#
 
 const char* object_colour(std::size_t i) { return kObjectColours[i % 10]; }
 const char* mu_colour(std::size_t i) { return kMuColours[i % 6]; }
-
-std::string lower(const std::string& s) {
-  std::string out = s;
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-SvgTextStyle text_style(double size, const std::string& anchor = "start", bool bold = false) {
-  SvgTextStyle t;
-  t.size = size;
-  t.anchor = anchor;
-  t.bold = bold;
-  return t;
-}
-
-SvgStyle stroke(const std::string& colour, double width = 1, const std::string& fill = "none", double opacity = 1) {
-  SvgStyle s;
-  s.stroke = colour;
-  s.stroke_width = width;
-  s.fill = fill;
-  s.opacity = opacity;
-  return s;
-}
-
-SvgStyle filled(const std::string& colour, double opacity = 1) {
-  SvgStyle s;
-  s.stroke = "none";
-  s.fill = colour;
-  s.opacity = opacity;
-  return s;
-}
-
-// Data -> pixels with equal scales on both axes, y up, the box fitted into
-// the panel [px, px + pw] x [py, py + ph].
-struct View {
-  double x0 = 0, y0 = 0, scale = 1;  // data point (x0, y0) -> pixel (cx, cy)
-  double cx = 0, cy = 0;
-  double px = 0, py = 0, pw = 1, ph = 1;
-
-  static View fit(double xmin, double xmax, double ymin, double ymax, double px, double py, double pw, double ph) {
-    View v;
-    v.px = px, v.py = py, v.pw = pw, v.ph = ph;
-    double dx = xmax - xmin, dy = ymax - ymin;
-    if (!(dx > 0)) dx = 1;
-    if (!(dy > 0)) dy = 1;
-    v.scale = std::min(pw / dx, ph / dy);
-    v.x0 = (xmin + xmax) / 2;
-    v.y0 = (ymin + ymax) / 2;
-    v.cx = px + pw / 2;
-    v.cy = py + ph / 2;
-    return v;
-  }
-  double X(double x) const { return cx + (x - x0) * scale; }
-  double Y(double y) const { return cy - (y - y0) * scale; }
-  SvgPoint P(double x, double y) const { return {X(x), Y(y)}; }
-};
-
-struct Box {
-  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
-  void add(double x, double y) {
-    if (!std::isfinite(x) || !std::isfinite(y)) return;
-    xmin = std::min(xmin, x), xmax = std::max(xmax, x);
-    ymin = std::min(ymin, y), ymax = std::max(ymax, y);
-  }
-  bool empty() const { return !(xmax >= xmin); }
-  void pad(double f) {
-    const double dx = std::max(xmax - xmin, 1e-12), dy = std::max(ymax - ymin, 1e-12);
-    const double d = std::max(dx, dy);
-    xmin -= f * d, xmax += f * d, ymin -= f * d, ymax += f * d;
-  }
-};
-
-// The outline (if the case is one of the test objects) and its box.
-std::vector<std::pair<double, double>> case_outline(const CaseResult& c, Box& box) {
-  std::vector<std::pair<double, double>> pts;
-  if (const TestObject* o = find_test_object(c.object)) pts = outline(*o, 400);
-  for (const auto& [x, y] : pts) box.add(x, y);
-  for (const Contact& k : c.contacts) box.add(k.x.get_d(), k.y.get_d());
-  return pts;
-}
-
-double case_diameter(const Box& b) { return std::hypot(b.xmax - b.xmin, b.ymax - b.ymin); }
 
 void draw_object_panel(Svg& svg, const CaseResult& c, double px, double py, double pw, double ph) {
   Box box;
@@ -284,211 +199,23 @@ Svg errors_figure(const StudyResult& r) {
   return svg;
 }
 
-Svg wrong_grasp_figure(const CaseResult& c, const std::string& kernel, std::uint64_t triple) {
-  const auto ijk = triple_at(static_cast<std::size_t>(c.n), triple);
-  const Grasp g = triple_grasp(c.contacts, ijk[0], ijk[1], ijk[2]);
-  const bool exact = hull_exact_force_closure(g);
-  const ErrorCause cause = error_cause(g, exact);
-  const ConeGrasp<double> cg = to_cone_grasp<double>(g);
-  const bool ns_double = ns_force_closure<PaperDualPlane>(cg);
-
-  const double pw = 420, ph = 420, top = 88;
-  Svg svg(2 * pw + 30, top + ph + 84);
-  auto verdict = [](bool f) { return std::string(f ? "force closure" : "not force closure"); };
-  svg.text(svg.width() / 2, 22, kernel_label(kernel) + " errs on " + c.object + ", mu = " + c.mu_text() + ", contacts #" +
-                                    std::to_string(ijk[0]) + ", #" + std::to_string(ijk[1]) + ", #" +
-                                    std::to_string(ijk[2]),
-           text_style(15, "middle", true));
-  svg.text(svg.width() / 2, 42,
-           "exact: " + verdict(exact) + "; " + kernel_label(kernel) + " in double: " + verdict(!exact) +
-               "; exact verdict of the rounded input: " +
-               verdict(cause == ErrorCause::InputRounding ? !exact : exact) + " (" +
-               (cause == ErrorCause::InputRounding ? "input rounding" : "arithmetic") + " error)",
-           text_style(11, "middle"));
-  svg.text(svg.width() / 2, 58, "NS in double on the same grasp: " + verdict(ns_double), text_style(11, "middle"));
-
-  // Left: the object, the three contacts and their friction cones.
-  {
-    Box box;
-    const auto pts = case_outline(c, box);
-    const double diameter = case_diameter(box);
-    box.pad(0.1);
-    const double px = 10, py = top;
-    svg.rect(px, py, pw, ph, stroke("#999999"));
-    svg.text(px + 6, py + 16, "the grasp: contacts 0, 1, 2 and their friction cones", text_style(11));
-    const View v = View::fit(box.xmin, box.xmax, box.ymin, box.ymax, px + 10, py + 24, pw - 20, ph - 34);
-    std::vector<SvgPoint> poly;
-    for (const auto& [x, y] : pts) poly.push_back(v.P(x, y));
-    if (!poly.empty()) svg.polygon(poly, stroke("#333333", 1.2, "#f2f2f2"));
-    const char* colours[] = {"#d62728", "#2ca02c", "#1f77b4"};
-    for (int k = 0; k < 3; ++k) {
-      const ConeContact<double>& cc = cg.c[k];
-      const double L = 0.22 * diameter;
-      const double ll = std::hypot(cc.lx, cc.ly), rl = std::hypot(cc.rx, cc.ry);
-      const SvgPoint p = v.P(cc.x, cc.y);
-      const SvgPoint a = v.P(cc.x + L * cc.lx / ll, cc.y + L * cc.ly / ll);
-      const SvgPoint b = v.P(cc.x + L * cc.rx / rl, cc.y + L * cc.ry / rl);
-      svg.polygon({p, a, b}, filled(colours[k], 0.25));
-      svg.line(p.first, p.second, a.first, a.second, stroke(colours[k], 1.2));
-      svg.line(p.first, p.second, b.first, b.second, stroke(colours[k], 1.2));
-      svg.circle(p.first, p.second, 3.5, filled(colours[k]));
-      svg.text(p.first + 6, p.second - 6, std::to_string(k), text_style(13, "start", true));
-    }
-  }
-
-  // Right: NS's force-dual plane about contact 0.
-  {
-    const double px = pw + 20, py = top;
-    svg.rect(px, py, pw, ph, stroke("#999999"));
-    svg.text(px + 6, py + 16, "force-dual plane about contact 0 (NS, double)", text_style(11));
-    const auto config = ns_dual_configuration<PaperDualPlane>(cg, 0);
-    using P = FlaggedPoint<double>;
-
-    // All six dual points: contact 0's two at infinity, the others'.
-    struct Dual {
-      P p;
-      int sign;  // of tau; 0 = at infinity
-      std::string name;
-    };
-    std::vector<Dual> duals = {{{cg.c[0].lx, cg.c[0].ly, true}, 0, "u"}, {{cg.c[0].rx, cg.c[0].ry, true}, 0, "v"}};
-    for (int k = 1; k < 3; ++k) {
-      const ConeContact<double>& cc = cg.c[k];
-      const double dx = cc.x - cg.c[0].x, dy = cc.y - cg.c[0].y;
-      const double e[2][2] = {{cc.lx, cc.ly}, {cc.rx, cc.ry}};
-      for (int s = 0; s < 2; ++s) {
-        const double tau = dx * e[s][1] - dy * e[s][0];
-        const std::string name = std::to_string(k) + (s == 0 ? "l" : "r");
-        if (tau == 0) {
-          duals.push_back({{e[s][0], e[s][1], true}, 0, name});
-        } else {
-          duals.push_back({{e[s][0] / tau, e[s][1] / tau, false}, tau > 0 ? 1 : -1, name});
-        }
-      }
-    }
-    Box box;
-    for (const Dual& d : duals)
-      if (!d.p.infinite) box.add(d.p.x, d.p.y);
-    if (box.empty()) box.add(-1, -1), box.add(1, 1);
-    box.pad(0.2);
-    const double ix = px + 10, iy = py + 24, iw = pw - 20, ih = ph - 34;
-    const View v = View::fit(box.xmin, box.xmax, box.ymin, box.ymax, ix, iy, iw, ih);
-    // A point at infinity d is drawn where a ray towards d from a finite
-    // neighbour leaves the picture by far (a few panel sizes, so that the
-    // renderer's fixed-point range is never approached).
-    const double far = 4 * (iw + ih);
-    auto finite_px = [&](const P& p) { return v.P(p.x, p.y); };
-    auto towards = [&](SvgPoint from, const P& d) -> SvgPoint {
-      const double l = std::hypot(d.x, d.y);
-      return {from.first + far * d.x / l, from.second - far * d.y / l};
-    };
-    const SvgPoint centre{v.cx, v.cy};
-
-    svg.begin_clipped_group(ix, iy, iw, ih);
-    if (config.grouping != NsGrouping::OneSided) {
-      const DualHull h = four_point_hull(config.hull);
-      if (h.kind == DualHull::Kind::Polygon) {
-        // An unbounded hull: each vertex at infinity becomes two far points,
-        // on the rays from its two neighbours (the view centre for a
-        // neighbour that is itself at infinity).
-        std::vector<SvgPoint> poly;
-        for (int m = 0; m < h.count; ++m) {
-          const P& p = config.hull[h.vertex[m]];
-          if (!p.infinite) {
-            poly.push_back(finite_px(p));
-            continue;
-          }
-          const P& prev = config.hull[h.vertex[(m + h.count - 1) % h.count]];
-          const P& next = config.hull[h.vertex[(m + 1) % h.count]];
-          poly.push_back(towards(prev.infinite || h.count < 2 ? centre : finite_px(prev), p));
-          poly.push_back(towards(next.infinite || h.count < 2 ? centre : finite_px(next), p));
-        }
-        if (poly.size() >= 3) {
-          SvgStyle s = stroke("#1f4e9a", 1.5, "#9ecae1", 1);
-          s.opacity = 0.6;
-          svg.polygon(poly, s);
-        } else if (poly.size() == 2) {
-          svg.line(poly[0].first, poly[0].second, poly[1].first, poly[1].second, stroke("#1f4e9a", 3));
-        }
-      }
-      const P& s0 = config.segment[0];
-      const P& s1 = config.segment[1];
-      if (!(s0.infinite && s1.infinite)) {
-        const SvgPoint a = s0.infinite ? towards(finite_px(s1), s0) : finite_px(s0);
-        const SvgPoint b = s1.infinite ? towards(finite_px(s0), s1) : finite_px(s1);
-        svg.line(a.first, a.second, b.first, b.second, stroke("#c0392b", 2.2));
-      }
-    }
-    for (const Dual& d : duals) {
-      if (d.p.infinite) continue;
-      const SvgPoint p = v.P(d.p.x, d.p.y);
-      svg.circle(p.first, p.second, 4, d.sign > 0 ? filled("#222222") : stroke("#222222", 1.5, "white"));
-      svg.text(p.first + 6, p.second - 5, d.name, text_style(11));
-    }
-    svg.end_group();
-    // Points at infinity: arrows that end at the border in their direction.
-    for (const Dual& d : duals) {
-      if (!d.p.infinite) continue;
-      const double l = std::hypot(d.p.x, d.p.y);
-      const double ux = d.p.x / l, uy = -d.p.y / l;  // pixel direction (y down)
-      double t = std::numeric_limits<double>::infinity();
-      if (ux > 0) t = std::min(t, (ix + iw - v.cx) / ux);
-      if (ux < 0) t = std::min(t, (ix - v.cx) / ux);
-      if (uy > 0) t = std::min(t, (iy + ih - v.cy) / uy);
-      if (uy < 0) t = std::min(t, (iy - v.cy) / uy);
-      const double ex = v.cx + (t - 3) * ux, ey = v.cy + (t - 3) * uy;
-      svg.arrow(ex - 40 * ux, ey - 40 * uy, ex, ey, stroke("#6a3d9a", 2));
-      svg.text(ex - 54 * ux, ey - 54 * uy + 4, d.name + "\u221e", text_style(12, "middle", true));
-    }
-    std::string grouping;
-    switch (config.grouping) {
-      case NsGrouping::OneSided: grouping = "one-sided torques: no hull, not force closure"; break;
-      case NsGrouping::TwoTwo: grouping = "grouping 2+2"; break;
-      case NsGrouping::ThreeOne: grouping = "grouping 3+1"; break;
-      case NsGrouping::OneThree: grouping = "grouping 1+3"; break;
-    }
-    if (config.grouping != NsGrouping::OneSided) {
-      const DualHull h = four_point_hull(config.hull);
-      const char* kinds[] = {"polygon", "whole plane", "line", "half-plane", "strip"};
-      grouping += std::string(", hull: ") + kinds[static_cast<int>(h.kind)];
-    }
-    svg.text(px + pw - 6, py + 16, grouping, text_style(11, "end"));
-  }
-  const double ly = top + ph + 20;
-  const char* const legend[] = {
-      "Right: dual points (fx/tau, fy/tau) of the wrenches about contact 0; filled: tau > 0, hollow: tau < 0.",
-      "Arrows: points at infinity (zero torque); u, v are contact 0's cone edges. Blue: the hull of the four",
-      "same-sign points; red: the segment NS tests against its relative interior (ns_dual_configuration,",
-      "four_point_hull). Both panels show the grasp as a double build sees it (every input number rounded).",
-  };
-  for (int l = 0; l < 4; ++l) svg.text(10, ly + 15 * l, legend[l], text_style(11));
-  return svg;
-}
-
 std::vector<std::string> write_figures(const StudyResult& r, const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create " + dir + ": " + ec.message());
-  std::vector<std::string> written;
-  auto save = [&](const Svg& svg, const std::string& name) {
-    const std::string path = (std::filesystem::path(dir) / name).string();
-    if (!svg.save(path)) throw std::runtime_error("cannot write " + path);
-    written.push_back(path);
-  };
-  save(objects_figure(r), "objects.svg");
-  save(time_ratio_figure(r), "time_ratio.svg");
-  save(errors_figure(r), "errors.svg");
+  OutputDir out(dir);
+  out.write("objects.svg", objects_figure(r).str());
+  out.write("time_ratio.svg", time_ratio_figure(r).str());
+  out.write("errors.svg", errors_figure(r).str());
   for (const std::string& k : r.kernel_names) {
     // The first case in which the kernel errs, its first kept example.
     for (const CaseResult& c : r.cases) {
       const KernelCaseResult* kr = c.kernel(k);
       if (!kr || kr->wrong_examples.empty()) continue;
       std::string file;
-      for (char ch : lower(k)) file += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-      save(wrong_grasp_figure(c, k, kr->wrong_examples.front()), "wrong_" + file + ".svg");
+      for (char ch : ascii_lower(k)) file += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      out.write("wrong_" + file + ".svg", wrong_grasp_figure(c, k, kr->wrong_examples.front()).str());
       break;
     }
   }
-  return written;
+  return out.written();
 }
 
 }  // namespace fc

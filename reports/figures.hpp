@@ -1,4 +1,4 @@
-// The study's figures, as SVG (reports/svg.hpp):
+// The study's figures, as SVG (support/svg.hpp):
 //   1. objects.svg         each object with its sampled contacts and inward normals
 //   2. time_ratio.svg      each kernel's time as % of NS, mean over the objects, per mu
 //   3. errors.svg          each kernel's error count per object, per mu (log scale)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "kernels/hull_exact.hpp"
 #include "predicates/number_types.hpp"
 #include "support/parallel.hpp"
+#include "support/text_formats.hpp"
 #include "reports/verdict_cache.hpp"
 
 namespace fc {
@@ -25,12 +25,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 
 // Everything one contact set needs, shared by the phases of a case.
@@ -264,10 +258,10 @@ std::vector<StudyKernel> study_kernels(const std::vector<std::string>& names) {
   std::vector<StudyKernel> ordered;
   for (const std::string& p : paper_kernel_order())
     for (const KernelInfo& k : kernel_catalog())
-      if (k.double_fn && lower(k.name) == p) ordered.push_back({k.name, k.double_fn});
+      if (k.double_fn && ascii_lower(k.name) == p) ordered.push_back({k.name, k.double_fn});
   for (const KernelInfo& k : kernel_catalog()) {
     if (!k.double_fn) continue;
-    const bool paper = std::find(paper_kernel_order().begin(), paper_kernel_order().end(), lower(k.name)) !=
+    const bool paper = std::find(paper_kernel_order().begin(), paper_kernel_order().end(), ascii_lower(k.name)) !=
                        paper_kernel_order().end();
     if (!paper) ordered.push_back({k.name, k.double_fn});
   }
@@ -275,15 +269,15 @@ std::vector<StudyKernel> study_kernels(const std::vector<std::string>& names) {
 
   std::vector<std::string> wanted;
   for (const std::string& name : names) {
-    const std::string l = lower(name);
+    const std::string l = ascii_lower(name);
     bool found = false;
-    for (const StudyKernel& k : ordered) found = found || lower(k.name) == l;
+    for (const StudyKernel& k : ordered) found = found || ascii_lower(k.name) == l;
     if (!found) {
       std::string known;
       for (const StudyKernel& k : ordered) known += (known.empty() ? "" : ", ") + k.name;
       const KernelInfo* info = nullptr;
       for (const KernelInfo& k : kernel_catalog())
-        if (lower(k.name) == l) info = &k;
+        if (ascii_lower(k.name) == l) info = &k;
       if (info)
         throw std::invalid_argument("kernel '" + name + "' has no double build, the study cannot time it (kernels "
                                     "with one: " + known + ")");
@@ -293,13 +287,13 @@ std::vector<StudyKernel> study_kernels(const std::vector<std::string>& names) {
   }
   std::vector<StudyKernel> out;
   for (const StudyKernel& k : ordered)
-    if (std::find(wanted.begin(), wanted.end(), lower(k.name)) != wanted.end()) out.push_back(k);
+    if (std::find(wanted.begin(), wanted.end(), ascii_lower(k.name)) != wanted.end()) out.push_back(k);
   return out;
 }
 
 const KernelCaseResult* CaseResult::kernel(std::string_view name) const {
   for (const KernelCaseResult& k : kernels)
-    if (lower(k.kernel) == lower(name)) return &k;
+    if (ascii_lower(k.kernel) == ascii_lower(name)) return &k;
   return nullptr;
 }
 
@@ -357,7 +351,7 @@ StudyResult run_study(const StudyOptions& options, const StudyCallbacks& callbac
   for (std::size_t a = 0; a < kernels.size(); ++a) {
     if (!kernels[a].fn) throw std::invalid_argument("kernel '" + kernels[a].name + "' has no function");
     for (std::size_t b = 0; b < a; ++b)
-      if (lower(kernels[a].name) == lower(kernels[b].name))
+      if (ascii_lower(kernels[a].name) == ascii_lower(kernels[b].name))
         throw std::invalid_argument("kernel '" + kernels[a].name + "' listed twice");
   }
   const std::vector<ContactSet> sets = study_contact_sets(options);

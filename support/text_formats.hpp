@@ -1,51 +1,41 @@
-// Quoting for the machine-readable outputs (JSON strings and numbers, CSV
-// fields) and number text for the readable ones, shared by every writer so
-// that all of them escape and print alike.
+// Quoting for the CSV outputs and number text for the readable ones, shared
+// by every writer so that all of them quote and print alike. (JSON is
+// nlohmann-json's: support/json_text.hpp.)
 #pragma once
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace fc {
 
-// s as a JSON string literal, quotes included; control characters escaped.
-inline std::string json_string(const std::string& s) {
+// s as one CSV field (RFC 4180): quoted, with its quotes doubled, when it
+// holds a comma, a quote, a line feed or a carriage return; else as it is.
+inline std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
 
-// v with 9 significant digits; null for NaN and infinities, which JSON lacks.
-inline std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
+// v as a CSV number, 9 significant digits; an empty field for NaN and the
+// infinities (no number to give).
+inline std::string csv_number(double v) {
+  if (!std::isfinite(v)) return "";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
 }
 
-// s as one CSV field, quoted (with doubled quotes) only when it needs to be.
-inline std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
+// v with `digits` digits after the point; "n/a" for NaN and the infinities.
+inline std::string fixed_text(double v, int digits) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
 }
 
 // v with thousands separators: 1,313,400.
@@ -55,6 +45,13 @@ inline std::string thousands(std::uint64_t v) {
     if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
     out += digits[i];
   }
+  return out;
+}
+
+// s in ASCII lower case (kernel names are matched case-insensitively).
+inline std::string ascii_lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
 }
 

@@ -15,15 +15,9 @@
 namespace fs = std::filesystem;
 using fc::CampaignConfig;
 using fc::CampaignFiles;
+using fc::test::slurp;
 
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A file without its lines that hold times (which differ between runs).
 std::string without_times(const std::string& path) {

@@ -6,6 +6,7 @@
 // hand-made curves, and the writers (CSV rows, one SVG polyline a family,
 // zero drawn below the log scale).
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <mpfr.h>
 
@@ -378,11 +379,18 @@ TEST_CASE("sweep writers: CSV rows, JSON, one SVG polyline a family, zero below 
 
   std::ostringstream json;
   fc::write_sweep_json(json, r);
-  const std::string j = json.str();
-  CHECK(count_of(j, "{") == count_of(j, "}"));
-  CHECK(count_of(j, "[") == count_of(j, "]"));
-  CHECK(count_of(j, "\"bits\": 16,") == 3);
-  CHECK(j.find("\"family\": \"near:16\"") != std::string::npos);
+  // Read back by a strict parser: a record a family, a point a precision,
+  // the counts those of the result.
+  const nlohmann::json j = nlohmann::json::parse(json.str(), nullptr, true, false);
+  CHECK(j.at("sweep").at("bits") == nlohmann::json({8, 16, 24}));
+  REQUIRE(j.at("families").size() == 3);
+  CHECK(j.at("families")[0].at("family") == "near:16");
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& points = j.at("families")[i].at("points");
+    REQUIRE(points.size() == 3);
+    CHECK(points[1].at("bits") == 16);
+    for (std::size_t k = 0; k < 3; ++k) CHECK(points[k].at("errors") == r.families[i].points[k].errors);
+  }
 
   const std::string svg = fc::sweep_figure(r).str();
   CHECK(svg.rfind("<?xml", 0) == 0);

@@ -5,6 +5,7 @@
 // thread-count independence, and the input-rounding / arithmetic split on
 // constructed cases whose causes are known.
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -12,7 +13,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +31,7 @@
 
 namespace fs = std::filesystem;
 using fc::test::contact;
+using fc::test::slurp;
 
 namespace {
 
@@ -58,11 +59,6 @@ fc::VerdictKey key_of(const fc::CaseResult& c) {
 
 std::string cache_path(const std::string& dir, const fc::CaseResult& c) {
   return (fs::path(dir) / key_of(c).file_name()).string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 void spit(const std::string& path, const std::string& content) {
@@ -345,8 +341,18 @@ TEST_CASE("study writers: CSV and JSON hold one record per object x mu x kernel"
   CHECK(rows[0].rfind("object,mu,n,seed,triples,exact_force_closure", 0) == 0);
   CHECK(rows[1].rfind("a-circle,3/4,6,1,20,", 0) == 0);
   CHECK_THAT(rows[1], Catch::Contains(",ns,"));
-  CHECK_THAT(json.str(), Catch::Contains("\"records\"") && Catch::Contains("\"pct_of_ns\": 100") &&
-                             Catch::Contains("\"mu\": \"1120/6351\""));
+  // The JSON, read back by a strict parser (no comments, no trailing commas):
+  // one record a case x kernel, NS at 100% of itself, mu as exact text.
+  const nlohmann::json j = nlohmann::json::parse(json.str(), nullptr, true, false);
+  REQUIRE(j.at("records").size() == 2);
+  CHECK(j.at("cases").size() == 2);
+  CHECK(j.at("study").at("mus") == nlohmann::json({"3/4", "1120/6351"}));
+  for (const auto& rec : j.at("records")) {
+    CHECK(rec.at("kernel") == "ns");
+    CHECK(rec.at("pct_of_ns").get<double>() == Approx(100.0));
+    CHECK(rec.at("triples") == 20);
+  }
+  CHECK(j.at("records")[1].at("mu") == "1120/6351");
   // The paper's Tables I-IV appear beside ours, and the prose names the order.
   CHECK_THAT(cmp.str(), Catch::Contains("Table I (mu = 1120/6351)") && Catch::Contains("Table IV (mu = 3/4)") &&
                             Catch::Contains("| 0.185 / ") && Catch::Contains("538,395 / ") &&

@@ -1,7 +1,7 @@
 // Helpers shared by the tests: the seed every randomized test prints and lets
 // FC_TEST_SEED override, small constructors for exact grasps (from rationals
-// or from their text), a predicate on grasps, a scratch directory, and the
-// reader's verdict on a grasp as written.
+// or from their text), a predicate on grasps, a scratch directory, a whole
+// file as a string, and the reader's verdict on a grasp as written.
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -85,6 +87,12 @@ struct TempDir {
   TempDir& operator=(const TempDir&) = delete;
   std::string sub(const std::string& name) const { return (path / name).string(); }
 };
+
+// The bytes of a file ("" if it cannot be read: the checks that follow fail).
+inline std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
 
 // Whether the .grasps reader accepts the line write_grasp_line writes for g.
 inline bool reader_accepts(const Grasp& g) {

@@ -4,10 +4,8 @@
 // never read as verdicts. Writes leave no temporary file behind.
 #include <catch2/catch.hpp>
 
-
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -17,6 +15,7 @@
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
+using fc::test::slurp;
 
 namespace {
 
@@ -35,11 +34,6 @@ std::vector<std::uint8_t> sample_verdicts(std::size_t count, std::uint64_t seed)
   std::vector<std::uint8_t> v(count);
   for (auto& x : v) x = static_cast<std::uint8_t>(rng() >> 63);
   return v;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 void spit(const fs::path& p, const std::string& s) {
