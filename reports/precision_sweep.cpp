@@ -3,10 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
-#include <cstdio>
 #include <mutex>
-#include <ostream>
 #include <stdexcept>
 
 #include "kernels/registry.hpp"

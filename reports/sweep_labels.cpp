@@ -36,7 +36,6 @@ std::string family_description(const std::optional<FamilySpec>& f) {
   }
 }
 
-// "0", "0.05% (1)", "12.3% (247)".
 std::string rate_text(std::uint64_t errors, std::uint64_t grasps) {
   if (errors == 0) return "0";
   char buf[64];
@@ -51,7 +50,6 @@ std::string range_text(const SweepResult& r) {
   return s;
 }
 
-// The short form of a curve for the summary table and the legend.
 std::string curve_label(const SweepFamilyResult& f) {
   const CurveSummary c = summarize_curve(f);
   auto pct = [&](std::uint64_t e) {

@@ -1,7 +1,6 @@
 // The sweep's Markdown: the tables, and the prose that says, from the
 // counts alone, what each family's curve does and what that means for a
 // degeneracy of a fixed size (near:K) or of none (an exact degeneracy).
-#include <cmath>
 #include <cstdlib>
 #include <ostream>
 #include <string>
