@@ -60,8 +60,12 @@ target_include_directories(fc_predicates PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 fc_layer(corpus DEPS fc_predicates fc_support)
 fc_layer(kernels DEPS fc_corpus fc_predicates Qhull::qhull_r PkgConfig::CCD ${GLPK_LIBRARY})
 target_include_directories(fc_kernels PRIVATE ${GLPK_INCLUDE_DIR})
-fc_layer(fuzz DEPS fc_kernels fc_support EXCLUDE harnesses)
-fc_layer(reports DEPS fc_kernels fc_support)
+# nlohmann-json is header-only and used by the writers' .cpp files (through
+# support/json_text.hpp, which no other header includes) and by the tests
+# that parse their output: a build-tree link only, so a project using the
+# installed library does not need it.
+fc_layer(fuzz DEPS fc_kernels fc_support $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> EXCLUDE harnesses)
+fc_layer(reports DEPS fc_kernels fc_support $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # `fc`: the whole library, as another project links it (fcstudy::fc).
 add_library(fc INTERFACE)
