@@ -4,16 +4,13 @@
 // best of three passes; slow ones (LPs, outside libraries, exact arithmetic)
 // on a prefix of the same grasps, since their per-test cost does not depend
 // on which generic grasps they see. Input conversion is not timed.
-#include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli/bench_table.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "corpus/circle_sampler.hpp"
@@ -21,7 +18,6 @@
 #include "kernels/hull_exact.hpp"
 #include "kernels/ns/ns.hpp"
 #include "kernels/registry.hpp"
-#include "support/csv.hpp"
 
 namespace fc::cli {
 
@@ -49,67 +45,6 @@ struct Options {
   std::string json_path, csv_path;
 };
 
-struct Row {
-  std::string kernel, precision;
-  std::size_t grasps = 0;
-  double ns_per_test = 0;
-  std::size_t force_closure = 0;
-  std::uint64_t fallbacks = 0;
-};
-
-using Clock = std::chrono::steady_clock;
-
-// Best of `passes` timings of body(), which returns the force-closure count.
-template <class Body>
-Row time_kernel(const std::string& kernel, const std::string& precision, std::size_t n, int passes, Body body) {
-  Row r{kernel, precision, n, 0, 0, 0};
-  double best = 1e300;
-  for (int p = 0; p < passes; ++p) {
-    const auto t0 = Clock::now();
-    r.force_closure = body();
-    const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
-    best = std::min(best, secs);
-  }
-  r.ns_per_test = best * 1e9 / static_cast<double>(n);
-  return r;
-}
-
-// ostream's default formatting (6 significant digits), which the CSV has always had.
-std::string text(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-void write_csv(const std::string& path, const std::vector<Row>& rows, double base) {
-  std::ofstream f(path);
-  write_csv_row(f,
-                {"kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure", "fallbacks"});
-  for (const Row& r : rows)
-    write_csv_row(f, {r.kernel, r.precision, std::to_string(r.grasps), text(r.ns_per_test), text(r.ns_per_test / base),
-                      std::to_string(r.force_closure), std::to_string(r.fallbacks)});
-  if (!f) throw std::runtime_error("cannot write " + path);
-}
-
-void write_json(const std::string& path, const std::vector<Row>& rows, double base, std::size_t n, std::uint64_t seed) {
-  // ordered_json keeps the fields in the order they have always been written.
-  nlohmann::ordered_json out;
-  out["grasps"] = n;
-  out["seed"] = seed;
-  out["rows"] = nlohmann::ordered_json::array();
-  for (const Row& r : rows)
-    out["rows"].push_back({{"kernel", r.kernel},
-                           {"precision", r.precision},
-                           {"grasps", r.grasps},
-                           {"ns_per_test", r.ns_per_test},
-                           {"ratio_to_ns_double", r.ns_per_test / base},
-                           {"force_closure", r.force_closure},
-                           {"fallbacks", r.fallbacks}});
-  std::ofstream f(path);
-  f << out.dump() << '\n';
-  if (!f) throw std::runtime_error("cannot write " + path);
-}
-
 int run_bench(const Options& o) {
   const std::size_t n = o.n;
   const std::uint64_t seed = o.seed;
@@ -126,7 +61,7 @@ int run_bench(const Options& o) {
     as_semi_static[i] = to_cone_grasp<SemiStaticDouble>(grasps[i]);
   }
 
-  std::vector<Row> rows;
+  std::vector<BenchRow> rows;
   std::fputs("bench: timing...\n", stderr);
   // Every kernel that runs in double, through the same plain function
   // pointer (so the call costs the same for all), NS first: the baseline.
@@ -135,25 +70,18 @@ int run_bench(const Options& o) {
   for (const KernelInfo& k : kernel_catalog()) {
     if (!k.double_fn) continue;
     const DoubleKernelFn fn = k.double_fn;
-    auto body = [&](std::size_t count) {
-      return [&, count] {
-        std::size_t c = 0;
-        for (std::size_t i = 0; i < count; ++i) c += fn(as_double[i]);
-        return c;
-      };
-    };
-    const std::size_t probe = std::min<std::size_t>(n, 2000);
-    const Row trial = time_kernel(k.name, "double", probe, 1, body(probe));
-    const double budget_ns = 1e9;
-    const std::size_t count =
-        std::max(probe, std::min(n, static_cast<std::size_t>(budget_ns / std::max(trial.ns_per_test, 1.0))));
-    rows.push_back(time_kernel(k.name, "double", count, count == n ? 3 : 1, body(count)));
-    std::fprintf(stderr, "bench: %-10s %10.1f ns/test on %zu grasps\n", k.name.c_str(), rows.back().ns_per_test, count);
+    rows.push_back(time_row_within(k.name, "double", n, 1.0, [&](std::size_t count) {
+      std::size_t c = 0;
+      for (std::size_t i = 0; i < count; ++i) c += fn(as_double[i]);
+      return c;
+    }));
+    std::fprintf(stderr, "bench: %-10s %10.1f ns/test on %zu grasps\n", k.name.c_str(), rows.back().ns_per_test,
+                 rows.back().grasps);
   }
   // Filtered: the whole policy, fallbacks included, on prepared inputs.
   auto filtered_row = [&](const char* name, const auto& kernel, const auto& prepared) {
     FilterStats stats;
-    Row r = time_kernel(name, "filtered", n, 3, [&] {
+    BenchRow r = time_row(name, "filtered", n, 3, [&] {
       stats = FilterStats{};
       std::size_t c = 0;
       for (std::size_t i = 0; i < n; ++i)
@@ -168,19 +96,19 @@ int run_bench(const Options& o) {
   rows.push_back(filtered_row("ns", NsKernel{}, as_bounded));
   // Exact: the whole policy (its input conversion included: for ns-hom that
   // is the scaling to integers), and the reference.
-  rows.push_back(time_kernel("ns", "exact", slow_n, 1, [&] {
+  rows.push_back(time_row("ns", "exact", slow_n, 1, [&] {
     std::size_t c = 0;
     for (std::size_t i = 0; i < slow_n; ++i)
       c += evaluate<precision::Exact>(NsKernel{}, grasps[i]) == Verdict::ForceClosure;
     return c;
   }));
-  rows.push_back(time_kernel("ns-hom", "exact", slow_n, 1, [&] {
+  rows.push_back(time_row("ns-hom", "exact", slow_n, 1, [&] {
     std::size_t c = 0;
     for (std::size_t i = 0; i < slow_n; ++i)
       c += evaluate<precision::Exact>(NsHomogeneousKernel{}, grasps[i]) == Verdict::ForceClosure;
     return c;
   }));
-  rows.push_back(time_kernel("hull-exact", "exact", slow_n, 1, [&] {
+  rows.push_back(time_row("hull-exact", "exact", slow_n, 1, [&] {
     std::size_t c = 0;
     for (std::size_t i = 0; i < slow_n; ++i) c += hull_exact_force_closure(grasps[i]);
     return c;
@@ -188,7 +116,7 @@ int run_bench(const Options& o) {
 
   // Table I of the paper, the average row: each method's time as a ratio to
   // NS (mu = 1120/6351, their nine objects, their 2012 machine).
-  auto paper_ratio = [](const Row& r) -> double {
+  auto paper_ratio = [](const BenchRow& r) -> double {
     if (r.precision != "double") return 0;
     static const std::pair<const char*, double> table[] = {{"ns", 1.0},    {"bm", 1.52},  {"llc", 2.13}, {"gjk", 8.13},
                                                            {"liu", 28.07}, {"zc", 29.68}, {"zw", 45.81}};
@@ -196,26 +124,13 @@ int run_bench(const Options& o) {
       if (r.kernel == name) return ratio;
     return 0;
   };
-  const double base = rows.front().ns_per_test;
   std::printf("NS benchmark: %zu generic grasps (circle r=100, mu=1120/6351, seed %llu), one run\n\n", n,
               static_cast<unsigned long long>(seed));
-  std::printf("%-11s %-9s %9s %12s %12s %10s %10s\n", "kernel", "precision", "grasps", "ns/test", "x NS double",
-              "paper", "fallbacks");
-  for (const Row& r : rows) {
-    const double paper = paper_ratio(r);
-    char paper_text[32] = "-";
-    if (paper > 0) std::snprintf(paper_text, sizeof paper_text, "%.2f", paper);
-    std::printf("%-11s %-9s %9zu %12.1f %12.2f %10s %10llu\n", r.kernel.c_str(), r.precision.c_str(), r.grasps,
-                r.ns_per_test, r.ns_per_test / base, paper_text, static_cast<unsigned long long>(r.fallbacks));
-  }
+  print_bench_table(rows, paper_ratio);
   std::printf("\n'paper': the method's time over NS's in the paper's Table I (average row).\n");
-  std::printf("\nforce-closure verdicts: ");
-  for (const Row& r : rows)
-    std::printf("%s/%s %zu of %zu; ", r.kernel.c_str(), r.precision.c_str(), r.force_closure, r.grasps);
-  std::printf("\n");
 
-  if (!o.csv_path.empty()) write_csv(o.csv_path, rows, base);
-  if (!o.json_path.empty()) write_json(o.json_path, rows, base, n, seed);
+  if (!o.csv_path.empty()) write_bench_csv(o.csv_path, rows);
+  if (!o.json_path.empty()) write_bench_json(o.json_path, rows, n, seed);
   return kExitOk;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "corpus/dyadic.hpp"
+#include "support/integer_text.hpp"
 #include "corpus/grasp_families.hpp"
 
 namespace fc {
@@ -117,12 +118,9 @@ const std::vector<FamilyInfo>& corpus_families() {
 std::optional<FamilySpec> parse_family(std::string_view text, std::string* why) {
   const std::string_view prefix = kNearPrefix;
   if (text.substr(0, prefix.size()) == prefix) {
-    const std::string digits(text.substr(prefix.size()));
-    char* end = nullptr;
-    const long k = digits.empty() || digits.size() > 4 || digits[0] == '-' || digits[0] == '+'
-                       ? 0
-                       : std::strtol(digits.c_str(), &end, 10);
-    if (k < 1 || k > 1000 || (end && *end != '\0')) {
+    const std::optional<int> parsed = parse_integer<int>(text.substr(prefix.size()));
+    const int k = parsed.value_or(0);
+    if (k < 1 || k > 1000) {
       if (why) *why = "near:K needs an integer K from 1 to 1000 (the move is 2^-K, relative)";
       return std::nullopt;
     }

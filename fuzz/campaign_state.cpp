@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "support/integer_text.hpp"
+
 namespace fc {
 
 namespace {
@@ -13,13 +15,9 @@ namespace {
 const char* const kMagic = "fcstudy fuzz state v1";
 
 bool parse_u64(const std::string& s, std::uint64_t& v) {
-  if (s.empty() || s.size() > 20 || s[0] == '-' || s[0] == '+') return false;
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long x = std::strtoull(s.c_str(), &end, 10);
-  if (errno != 0 || *end != '\0') return false;
-  v = x;
-  return true;
+  const std::optional<std::uint64_t> x = parse_integer<std::uint64_t>(s);
+  if (x) v = *x;
+  return x.has_value();
 }
 
 std::string family_list(const std::vector<FamilySpec>& families) {

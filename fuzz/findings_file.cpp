@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "corpus/grasps_io.hpp"
+#include "support/integer_text.hpp"
 
 namespace fc {
 
@@ -33,12 +34,11 @@ bool parse_tag(const std::string& line, FindingTag& tag) {
   in >> kind >> family >> index >> got;
   std::string v;
   if ((kind != "found" && kind != "shrunk") || !value_of(family, "family", tag.family) ||
-      !value_of(index, "index", v) || v.empty() || v[0] == '-')
+      !value_of(index, "index", v))
     return false;
-  errno = 0;
-  char* end = nullptr;
-  tag.index = std::strtoull(v.c_str(), &end, 10);
-  if (errno != 0 || *end != '\0') return false;
+  const std::optional<std::uint64_t> parsed_index = parse_integer<std::uint64_t>(v);
+  if (!parsed_index) return false;
+  tag.index = *parsed_index;
   if (!value_of(got, "got", v) || v.size() != 1) return false;
   tag.got = v == "1" ? Verdict::ForceClosure : v == "0" ? Verdict::NotForceClosure : Verdict::Undecided;
   tag.kind = kind;

@@ -12,6 +12,7 @@
 #include "support/output_dir.hpp"
 #include "support/parallel.hpp"
 #include "support/svg.hpp"
+#include "support/csv.hpp"
 #include "support/text_formats.hpp"
 
 namespace fc {

@@ -6,6 +6,7 @@
 #include "reports/figures.hpp"
 #include "support/json_text.hpp"
 #include "support/output_dir.hpp"
+#include "support/csv.hpp"
 #include "support/text_formats.hpp"
 #include "support/triples.hpp"
 

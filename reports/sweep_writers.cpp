@@ -7,6 +7,7 @@
 #include "reports/sweep_labels.hpp"
 #include "support/json_text.hpp"
 #include "support/output_dir.hpp"
+#include "support/csv.hpp"
 #include "support/text_formats.hpp"
 
 namespace fc {

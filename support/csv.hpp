@@ -6,6 +6,8 @@
 // awk on plain rows) takes LF, and the files are diffed on Unix.
 #pragma once
 
+#include <cmath>
+#include <cstdio>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -28,6 +30,15 @@ inline std::string csv_field(std::string_view field) {
   }
   out += '"';
   return out;
+}
+
+// v as a CSV number, 9 significant digits; an empty field for NaN and the
+// infinities (no number to give).
+inline std::string csv_number(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
 }
 
 // One row: the fields, each through csv_field, separated by commas, then '\n'.

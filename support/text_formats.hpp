@@ -1,6 +1,6 @@
-// Quoting for the CSV outputs and number text for the readable ones, shared
-// by every writer so that all of them quote and print alike. (JSON is
-// nlohmann-json's: support/json_text.hpp.)
+// Number and name text for the readable outputs (tables, figures), shared by
+// every writer so that all of them print alike. (CSV quoting is
+// support/csv.hpp's; JSON is nlohmann-json's, support/json_text.hpp.)
 #pragma once
 
 #include <cctype>
@@ -11,24 +11,6 @@
 #include <string_view>
 
 namespace fc {
-
-// s as one CSV field (RFC 4180): quoted, with its quotes doubled, when it
-// holds a comma, a quote, a line feed or a carriage return; else as it is.
-inline std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-// v as a CSV number, 9 significant digits; an empty field for NaN and the
-// infinities (no number to give).
-inline std::string csv_number(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 // v with `digits` digits after the point; "n/a" for NaN and the infinities.
 inline std::string fixed_text(double v, int digits) {

@@ -18,6 +18,7 @@
 #include <unistd.h>  // getpid, for scratch file names
 
 #include "corpus/grasps_io.hpp"
+#include "test_support.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
@@ -26,10 +27,7 @@ using fc::Grasp;
 
 namespace {
 
-std::uint64_t test_seed() {
-  if (const char* s = std::getenv("FC_TEST_SEED")) return std::strtoull(s, nullptr, 0);
-  return 0x9e3779b97f4a7c15ULL;
-}
+std::uint64_t test_seed() { return fc::test::seed(0x9e3779b97f4a7c15ULL); }
 
 mpq_class q(const char* text) {
   mpq_class r(text, 10);

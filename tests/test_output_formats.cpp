@@ -21,6 +21,7 @@
 #include "fuzz/fuzz_report.hpp"
 #include "reports/precision_sweep.hpp"
 #include "reports/study_output.hpp"
+#include "support/csv.hpp"
 #include "support/text_formats.hpp"
 #include "test_support.hpp"
 

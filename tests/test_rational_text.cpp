@@ -16,15 +16,13 @@
 
 #include "corpus/dyadic.hpp"
 #include "corpus/rational_text.hpp"
+#include "test_support.hpp"
 
 using Catch::Matchers::Contains;
 
 namespace {
 
-std::uint64_t test_seed() {
-  if (const char* s = std::getenv("FC_TEST_SEED")) return std::strtoull(s, nullptr, 0);
-  return 0x9e3779b97f4a7c15ULL;
-}
+std::uint64_t test_seed() { return fc::test::seed(0x9e3779b97f4a7c15ULL); }
 
 mpq_class must_parse(const std::string& token) {
   std::string why;

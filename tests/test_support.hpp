@@ -19,11 +19,12 @@
 
 #include "corpus/grasp.hpp"
 #include "corpus/grasps_io.hpp"
+#include "support/integer_text.hpp"
 
 namespace fc::test {
 
 inline std::uint64_t seed(std::uint64_t fallback) {
-  if (const char* s = std::getenv("FC_TEST_SEED")) return std::strtoull(s, nullptr, 10);
+  if (const char* s = std::getenv("FC_TEST_SEED")) return fc::parse_integer<std::uint64_t>(s).value_or(fallback);
   return fallback;
 }
 

@@ -1,0 +1,97 @@
+#include "cli/bench_table.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "support/csv.hpp"
+#include "support/json_text.hpp"
+#include "support/timing.hpp"
+
+namespace fc::cli {
+
+namespace {
+
+// ostream's default formatting (6 significant digits), which the CSV has always had.
+std::string text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+double base_of(const std::vector<BenchRow>& rows) { return rows.empty() ? 1.0 : rows.front().ns_per_test; }
+
+void write_text(const std::string& path, const std::string& content) {
+  std::ofstream f(path, std::ios::binary);
+  f << content;
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace
+
+BenchRow time_row(const std::string& kernel, const std::string& precision, std::size_t n, int passes,
+                  const std::function<std::size_t()>& body) {
+  const Timing t = best_of(passes, body);
+  BenchRow r{kernel, precision, n, 0, static_cast<std::size_t>(t.result), 0};
+  r.ns_per_test = n ? t.best_seconds * 1e9 / static_cast<double>(n) : 0;
+  return r;
+}
+
+BenchRow time_row_within(const std::string& kernel, const std::string& precision, std::size_t available,
+                         double budget_s, const std::function<std::size_t(std::size_t)>& body) {
+  const std::size_t probe = std::min<std::size_t>(available, 2000);
+  const BenchRow trial = time_row(kernel, precision, probe, 1, [&] { return body(probe); });
+  const std::size_t count = std::max(
+      probe, std::min(available, static_cast<std::size_t>(budget_s * 1e9 / std::max(trial.ns_per_test, 1.0))));
+  return time_row(kernel, precision, count, count == available ? 3 : 1, [&] { return body(count); });
+}
+
+void print_bench_table(const std::vector<BenchRow>& rows, const std::function<double(const BenchRow&)>& paper) {
+  const double base = base_of(rows);
+  std::printf("%-11s %-9s %9s %12s %12s %10s %10s\n", "kernel", "precision", "grasps", "ns/test", "x NS double",
+              "paper", "fallbacks");
+  for (const BenchRow& r : rows) {
+    const double p = paper ? paper(r) : 0;
+    char paper_text[32] = "-";
+    if (p > 0) std::snprintf(paper_text, sizeof paper_text, "%.2f", p);
+    std::printf("%-11s %-9s %9zu %12.1f %12.2f %10s %10llu\n", r.kernel.c_str(), r.precision.c_str(), r.grasps,
+                r.ns_per_test, r.ns_per_test / base, paper_text, static_cast<unsigned long long>(r.fallbacks));
+  }
+  std::printf("\nforce-closure verdicts: ");
+  for (const BenchRow& r : rows)
+    std::printf("%s/%s %zu of %zu; ", r.kernel.c_str(), r.precision.c_str(), r.force_closure, r.grasps);
+  std::printf("\n");
+}
+
+void write_bench_csv(const std::string& path, const std::vector<BenchRow>& rows) {
+  const double base = base_of(rows);
+  std::ostringstream f;
+  write_csv_row(f,
+                {"kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure", "fallbacks"});
+  for (const BenchRow& r : rows)
+    write_csv_row(f, {r.kernel, r.precision, std::to_string(r.grasps), text(r.ns_per_test), text(r.ns_per_test / base),
+                      std::to_string(r.force_closure), std::to_string(r.fallbacks)});
+  write_text(path, f.str());
+}
+
+void write_bench_json(const std::string& path, const std::vector<BenchRow>& rows, std::size_t grasps,
+                      std::uint64_t seed) {
+  const double base = base_of(rows);
+  Json out;
+  out["grasps"] = grasps;
+  out["seed"] = seed;
+  out["rows"] = Json::array();
+  for (const BenchRow& r : rows)
+    out["rows"].push_back({{"kernel", r.kernel},
+                           {"precision", r.precision},
+                           {"grasps", r.grasps},
+                           {"ns_per_test", r.ns_per_test},
+                           {"ratio_to_ns_double", r.ns_per_test / base},
+                           {"force_closure", r.force_closure},
+                           {"fallbacks", r.fallbacks}});
+  write_text(path, json_text(out));
+}
+
+}  // namespace fc::cli

@@ -1,0 +1,46 @@
+// The rows `fcstudy bench` and `fcstudy bench3d` measure and print: one a
+// kernel and precision, timed as the best of several passes over the same
+// prepared grasps (support/timing.hpp), each as a ratio to the first row, in
+// a table for people and in CSV and JSON files for scripts.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fc::cli {
+
+struct BenchRow {
+  std::string kernel, precision;
+  std::size_t grasps = 0;
+  double ns_per_test = 0;
+  std::size_t force_closure = 0;
+  std::uint64_t fallbacks = 0;
+};
+
+// Best of `passes` runs of body(), which tests `n` grasps and returns how
+// many it calls force closure.
+BenchRow time_row(const std::string& kernel, const std::string& precision, std::size_t n, int passes,
+                  const std::function<std::size_t()>& body);
+
+// The same, on as many of `available` grasps as fit in about `budget_s`
+// seconds (probed on up to 2,000 first; all of them, best of three, when they
+// fit): body(count) tests the first `count`.
+BenchRow time_row_within(const std::string& kernel, const std::string& precision, std::size_t available,
+                         double budget_s, const std::function<std::size_t(std::size_t count)>& body);
+
+// The table on stdout: every row's ns per test and its ratio to rows[0] (NS
+// in double, the baseline of both benchmarks);
+// `paper(row)`, if given and positive, is the paper's ratio for that row.
+void print_bench_table(const std::vector<BenchRow>& rows, const std::function<double(const BenchRow&)>& paper = {});
+
+// Columns kernel, precision, grasps, ns_per_test, ratio_to_ns_double (to
+// rows[0], NS in double), force_closure, fallbacks; the JSON adds the run's
+// grasps and seed. Throws std::runtime_error naming a file it cannot write.
+void write_bench_csv(const std::string& path, const std::vector<BenchRow>& rows);
+void write_bench_json(const std::string& path, const std::vector<BenchRow>& rows, std::size_t grasps,
+                      std::uint64_t seed);
+
+}  // namespace fc::cli
