@@ -18,6 +18,8 @@ option(FC_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
 
 find_package(CGAL REQUIRED)
 find_package(Qhull REQUIRED)
+# The 3D kernels do their vector algebra with Eigen over the build's number type.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp gmpxx)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
@@ -48,7 +50,7 @@ target_include_directories(fc PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fcstudy>)
 target_include_directories(fc PRIVATE ${GLPK_INCLUDE_DIR})
-target_link_libraries(fc PUBLIC CGAL::CGAL PkgConfig::GMP PkgConfig::MPFR Qhull::qhull_r PkgConfig::CCD
+target_link_libraries(fc PUBLIC CGAL::CGAL Eigen3::Eigen PkgConfig::GMP PkgConfig::MPFR Qhull::qhull_r PkgConfig::CCD
                       ${GLPK_LIBRARY} OpenMP::OpenMP_CXX)
 # Results must not depend on the compiler's FMA choices; CGAL's intervals need
 # GCC to respect the rounding mode they set.

@@ -62,6 +62,13 @@ class MpfrNumber {
     mpfr_neg(r.x_, a.x_, MPFR_RNDN);
     return r;
   }
+  // Rounded to nearest at this precision, like every other operation: the
+  // 3D kernels take the square root of a circular cone's slice discriminant.
+  friend MpfrNumber sqrt(const MpfrNumber& a) {
+    MpfrNumber r;
+    mpfr_sqrt(r.x_, a.x_, MPFR_RNDN);
+    return r;
+  }
   MpfrNumber& operator+=(const MpfrNumber& b) { mpfr_add(x_, x_, b.x_, MPFR_RNDN); return *this; }
   MpfrNumber& operator-=(const MpfrNumber& b) { mpfr_sub(x_, x_, b.x_, MPFR_RNDN); return *this; }
   MpfrNumber& operator*=(const MpfrNumber& b) { mpfr_mul(x_, x_, b.x_, MPFR_RNDN); return *this; }

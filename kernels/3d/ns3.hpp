@@ -1,0 +1,41 @@
+// The 3D three-contact force-closure test by reduction to the planar NS test
+// (reduction3.hpp): collinear contacts and cones that do not cross the
+// contact plane are not force closure; otherwise the planar NS decides on
+// the slices. One template over the number type NT of the Grasp3View:
+//   double, Interval, BoundedDouble, MpfrNumber<B>  everything in NT, the
+//       slice roots included (fc::square_root);
+//   mpq_class  the reduction and every sign before the planar test exactly
+//       in rationals (the collinearity test, the D signs, the polyhedral
+//       slices); the planar test in mpq_class when no slice has a root (only
+//       polyhedral cones), and in CORE::Expr (exact algebraic numbers) when
+//       some circular cone's slice has edges r ± sqrt(E) k.
+#pragma once
+
+#include "kernels/3d/reduction3.hpp"
+#include "kernels/ns/ns.hpp"
+
+namespace fc {
+
+template <class PlanarKernel, class NT>
+bool reduced_force_closure(const PlanarKernel& planar, const Grasp3View<NT>& g) {
+  const Reduction3<NT> red = reduce3(g);
+  if (red.kase != Reduction3Case::Planar) return false;
+  if constexpr (std::is_same<NT, Rational>::value) {
+    if (red.needs_roots()) return planar(planar_grasp<CORE::Expr>(red));
+  }
+  return planar(planar_grasp<NT>(red));
+}
+
+// The reduction, then the paper's planar NS (divisions, flagged points).
+struct Ns3Kernel {
+  template <class NT>
+  bool operator()(const Grasp3View<NT>& g) const { return reduced_force_closure(NsKernel(), g); }
+};
+
+// The reduction, then the division-free planar NS.
+struct Ns3HomogeneousKernel {
+  template <class NT>
+  bool operator()(const Grasp3View<NT>& g) const { return reduced_force_closure(NsHomogeneousKernel(), g); }
+};
+
+}  // namespace fc
