@@ -65,7 +65,11 @@ Grasp planar(Contact a, Contact b, Contact c) {
 void check_case(const Grasp3& g, Reduction3Case kase, std::array<SliceKind, 3> kinds) {
   const Reduction3<Rational> red = exact_reduction(g);
   CHECK(red.kase == kase);
-  for (int i = 0; i < 3; ++i) CHECK(red.slices[i].kind == kinds[i]);
+  for (int i = 0; i < 3; ++i) CHECK(red.kinds[i] == kinds[i]);
+  if (kase == Reduction3Case::Planar) {
+    REQUIRE(red.slices);
+    for (int i = 0; i < 3; ++i) CHECK((*red.slices)[i].kind == kinds[i]);
+  }
 }
 
 constexpr SliceKind CW = SliceKind::CircularWedge;

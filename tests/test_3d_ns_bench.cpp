@@ -40,10 +40,10 @@ template <class Kernel>
 void time_kernel(const char* name, const Kernel& kernel, const std::vector<Grasp3>& grasps, int exact_n) {
   const int n = static_cast<int>(grasps.size());
   std::vector<Grasp3View<double>> dv;
-  std::vector<Grasp3View<BoundedDouble>> bv;
+  std::vector<Grasp3View<SemiStaticDouble>> bv;
   for (const Grasp3& g : grasps) {
     dv.push_back(to_grasp3_view<double>(g));
-    bv.push_back(to_grasp3_view<BoundedDouble>(g));
+    bv.push_back(to_grasp3_view<SemiStaticDouble>(g));
   }
   std::vector<Grasp3View<Rational>> qv;
   for (int i = 0; i < exact_n; ++i) qv.push_back(to_grasp3_view<Rational>(grasps[i]));
@@ -60,6 +60,30 @@ void time_kernel(const char* name, const Kernel& kernel, const std::vector<Grasp
       fc_filtered += Evaluate3<precision::Filtered>::run_prepared(kernel, bv[i], grasps[i], &stats) ==
                      Verdict::ForceClosure;
   });
+  int fc_semi = 0;
+  const double t_semi_kernel = ns_per(n, [&] {
+    for (const auto& g : bv) fc_semi += kernel(g);
+  });
+  // The same on a cache-resident 5,000 grasps, 20 rounds: arithmetic
+  // rather than memory traffic.
+  int hot = 0;
+  const double t_hot_double = ns_per(100000, [&] {
+    for (int r = 0; r < 20; ++r)
+      for (int i = 0; i < 5000; ++i) hot += kernel(dv[i]);
+  });
+  const double t_hot_semi = ns_per(100000, [&] {
+    for (int r = 0; r < 20; ++r)
+      for (int i = 0; i < 5000; ++i) hot += kernel(bv[i]);
+  });
+  const double t_hot_filtered = ns_per(100000, [&] {
+    for (int r = 0; r < 20; ++r)
+      for (int i = 0; i < 5000; ++i)
+        hot += Evaluate3<precision::Filtered>::run_prepared(kernel, bv[i], grasps[i]) == Verdict::ForceClosure;
+  });
+  WARN(name << ": the semi-static stage alone (no policy wrapper) " << t_semi_kernel
+            << " ns/test; cache-resident 5,000 x 20: double " << t_hot_double << ", semi-static stage "
+            << t_hot_semi << ", filtered " << t_hot_filtered << " (" << t_hot_filtered / t_hot_double
+            << "x double) [" << hot << "]");
   int agree = 0;
   const double t_exact = ns_per(exact_n, [&] {
     for (int i = 0; i < exact_n; ++i) {

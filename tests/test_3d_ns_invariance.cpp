@@ -74,14 +74,14 @@ mpq_class power_of_two(int k) {
 struct Tally {
   int grasps = 0, force_closure = 0, variants = 0, double_wrong = 0;
   std::array<int, 10> double_wrong_by_variant{};  // base, 5 orders, shift, rotation, scales, 2^k
-  FilterStats filtered;
+  std::array<FilterStats, 10> filtered_by_variant{};
 };
 
 template <class Kernel>
 void check_variant(const Kernel& kernel, const Grasp3& g, Verdict truth, Tally& tally, int which) {
   ++tally.variants;
   CHECK(evaluate3<precision::Exact>(kernel, g) == truth);
-  CHECK(evaluate3<precision::Filtered>(kernel, g, &tally.filtered) == truth);
+  CHECK(evaluate3<precision::Filtered>(kernel, g, &tally.filtered_by_variant[which]) == truth);
   const Verdict interval = evaluate3<precision::Interval>(kernel, g);
   CHECK((interval == truth || interval == Verdict::Undecided));
   const bool wrong = evaluate3<precision::Double>(kernel, g) != truth;
@@ -143,16 +143,21 @@ TEST_CASE("3d: exact invariances and every build on random grasps", "[3d]") {
       check_variant(Ns3HomogeneousKernel(), variants[k], truth, tally, static_cast<int>(k) + 1);
     }
   }
+  FilterStats filtered;
+  std::string fallbacks;
+  for (const FilterStats& f : tally.filtered_by_variant) {
+    filtered.evaluations += f.evaluations;
+    filtered.fallbacks += f.fallbacks;
+    fallbacks += " " + std::to_string(f.fallbacks);
+  }
   // Both verdicts must occur, or the invariances say little.
   CHECK(tally.force_closure > n / 10);
   CHECK(tally.force_closure < n - n / 10);
+  std::string double_wrong;
+  for (int w : tally.double_wrong_by_variant) double_wrong += " " + std::to_string(w);
   WARN("3d random: " << tally.grasps << " grasps, " << tally.force_closure << " FC; " << tally.variants
-                     << " evaluations per build; double wrong on " << tally.double_wrong
-                     << "; filtered fell back on " << tally.filtered.fallbacks << " of "
-                     << tally.filtered.evaluations << "; double wrong by variant (base, 5 orders, shift, "
-                     << "rotation, scales, 2^k):" << [&] {
-                          std::string s;
-                          for (int w : tally.double_wrong_by_variant) s += " " + std::to_string(w);
-                          return s;
-                        }());
+                     << " evaluations per build (variants: base, 5 orders, shift, rotation, scales, 2^k); "
+                     << "double wrong on " << tally.double_wrong << " (by variant:" << double_wrong
+                     << "); filtered fell back on " << filtered.fallbacks << " of " << filtered.evaluations
+                     << " (by variant:" << fallbacks << ")");
 }

@@ -34,6 +34,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "kernels/3d/grasp3_view.hpp"
@@ -67,24 +68,41 @@ struct ConeSlice3 {
   bool with_root() const { return kind == SliceKind::CircularWedge; }
 };
 
+// The sign test of a circular cone against P, split from the edges so that
+// a grasp decided by a non-crossing cone builds no slice at all.
+template <class NT>
+struct CircularTerms {
+  NT nn, nm, d;  // |n|^2, n.m, D
+};
+
+template <class NT>
+SliceKind circular_slice_kind(const Vector3<NT>& n, const NT& mu, const Vector3<NT>& m, const NT& mm,
+                              CircularTerms<NT>& t) {
+  t.nn = n.dot(n);
+  t.nm = n.dot(m);
+  const NT mu2 = mu * mu;
+  t.d = mu2 * t.nn * mm - (NT(1) + mu2) * (t.nm * t.nm);
+  const int s = sign(t.d);
+  return s < 0 ? SliceKind::CircularEmpty : s == 0 ? SliceKind::CircularTangent : SliceKind::CircularWedge;
+}
+
+// The wedge of a CircularWedge: left = r, right = k, disc = E.
+template <class NT>
+ConeSlice3<NT> circular_wedge(const Vector3<NT>& n, const Vector3<NT>& m, const NT& mm, const CircularTerms<NT>& t) {
+  ConeSlice3<NT> out;
+  out.kind = SliceKind::CircularWedge;
+  out.left = (mm * n - t.nm * m) * t.nn;
+  out.right = m.cross(n);
+  out.disc = t.d * t.nn;
+  return out;
+}
+
 template <class NT>
 ConeSlice3<NT> circular_slice(const Vector3<NT>& n, const NT& mu, const Vector3<NT>& m, const NT& mm) {
+  CircularTerms<NT> t;
   ConeSlice3<NT> out;
-  const NT nn = n.dot(n);
-  const NT nm = n.dot(m);
-  const NT mu2 = mu * mu;
-  const NT d = mu2 * nn * mm - (NT(1) + mu2) * (nm * nm);
-  const int s = sign(d);
-  if (s < 0) {
-    out.kind = SliceKind::CircularEmpty;
-  } else if (s == 0) {
-    out.kind = SliceKind::CircularTangent;
-  } else {
-    out.kind = SliceKind::CircularWedge;
-    out.left = (mm * n - nm * m) * nn;
-    out.right = m.cross(n);
-    out.disc = d * nn;
-  }
+  out.kind = circular_slice_kind(n, mu, m, mm, t);
+  if (out.kind == SliceKind::CircularWedge) out = circular_wedge(n, m, mm, t);
   return out;
 }
 
@@ -112,7 +130,12 @@ ConeSlice3<NT> polyhedral_slice(const std::vector<Vector3<NT>>& edges, const Vec
     return out;
   }
   if (above > 0 && below > 0) {
-    bool first = true;
+    // A generator strictly counterclockwise of `left` replaces it, one
+    // strictly clockwise of `right` replaces that (any two generators are
+    // less than a half-turn apart). After the first replacement left and
+    // right are strictly apart; without one, every generator is parallel
+    // to the first: a ray, decided without testing a zero sign.
+    bool first = true, ray = true;
     auto add = [&](const Vector3<NT>& g) {
       if (first) {
         out.left = g;
@@ -120,8 +143,10 @@ ConeSlice3<NT> polyhedral_slice(const std::vector<Vector3<NT>>& edges, const Vec
         first = false;
       } else if (orient_about(m, out.left, g) > 0) {
         out.left = g;
+        ray = false;
       } else if (orient_about(m, g, out.right) > 0) {
         out.right = g;
+        ray = false;
       }
     };
     for (std::size_t j = 0; j < k; ++j) {
@@ -130,7 +155,7 @@ ConeSlice3<NT> polyhedral_slice(const std::vector<Vector3<NT>>& edges, const Vec
       for (std::size_t i = 0; i < k; ++i)
         if (s[i] < 0) add(Vector3<NT>(edges[i] * h[j] - edges[j] * h[i]));
     }
-    out.kind = orient_about(m, out.right, out.left) == 0 ? SliceKind::PolyhedralRay : SliceKind::PolyhedralWedge;
+    out.kind = ray ? SliceKind::PolyhedralRay : SliceKind::PolyhedralWedge;
     return out;
   }
   if (above + below == static_cast<int>(k)) {

@@ -7,13 +7,17 @@
 //   Interval  CGAL::Interval_nt, one rounding guard per evaluation;
 //             uncertain -> Undecided.
 //   Exact     rationals (and CORE::Expr where slice roots enter).
-//   Filtered  BoundedDouble (certified, roots included); uncertain -> the
-//             exact build on the exact input; fallbacks counted.
+//   Filtered  semi-static reduction, then BoundedDouble (certified, roots
+//             included); uncertain -> the exact build on the exact input;
+//             fallbacks counted.
 //   Mpfr<B>   MpfrNumber<B> (B = 0: the thread's run-time precision, set by
 //             the caller with MpfrNumber<0>::set_precision).
 #pragma once
 
 #include <CGAL/FPU.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "corpus/3d/grasp3.hpp"
 #include "kernels/3d/grasp3_view.hpp"
@@ -43,9 +47,75 @@ struct Evaluate3<precision::Interval> {
   }
 };
 
+// The semi-static bound holds only while every input magnitude is 0 or in
+// [2^-100, 2^100] (predicates/semi_static_double.hpp).
+inline bool semi_static_range_ok(const Grasp3View<SemiStaticDouble>& g) {
+  bool ok = true;
+  auto check = [&](const Vector3<SemiStaticDouble>& x) {
+    for (int k = 0; k < 3; ++k) ok &= SemiStaticDouble::in_safe_range(x[k].magnitude());
+  };
+  for (const auto& c : g.c) {
+    check(c.p);
+    if (c.form == Contact3::Form::Circular) {
+      check(c.n);
+      ok &= SemiStaticDouble::in_safe_range(c.mu.magnitude());
+    } else {
+      for (const auto& e : c.edges) check(e);
+    }
+  }
+  return ok;
+}
+
+// The verdict is unchanged when every position is multiplied by one
+// positive number and each normal or edge by its own: by powers of two this
+// is exact on normal doubles, and the semi-static magnitudes scale with it.
+// Brings the largest position coordinate, and the largest coordinate of
+// each normal and edge, into [1, 2), in place; false if some number is not
+// finite, is subnormal or an input that rounded to zero, or would become
+// subnormal (then the bound would miss a rounding).
+inline bool rescale_to_unit_size(Grasp3View<SemiStaticDouble>& g) {
+  bool exact = true;
+  auto largest_exponent = [&](const Vector3<SemiStaticDouble>& x, int current) {
+    for (int k = 0; k < 3; ++k) {
+      const double m = x[k].magnitude();
+      exact &= std::isfinite(x[k].value()) && (m == 0.0 || std::isnormal(m));
+      if (m != 0.0) current = std::max(current, std::ilogb(m));
+    }
+    return current;
+  };
+  auto scale = [&](Vector3<SemiStaticDouble>& x, int by) {
+    for (int k = 0; k < 3; ++k) {
+      const double m = std::ldexp(x[k].magnitude(), by);
+      exact &= m == 0.0 || std::isnormal(m);
+      x[k] = SemiStaticDouble(std::ldexp(x[k].value(), by), m);
+    }
+  };
+  constexpr int none = -100000;
+  int positions = none;
+  for (const auto& c : g.c) positions = largest_exponent(c.p, positions);
+  for (auto& c : g.c) {
+    if (positions != none) scale(c.p, -positions);
+    if (c.form == Contact3::Form::Circular) {
+      const int e = largest_exponent(c.n, none);
+      if (e != none) scale(c.n, -e);
+    } else {
+      for (auto& edge : c.edges) {
+        const int e = largest_exponent(edge, none);
+        if (e != none) scale(edge, -e);
+      }
+    }
+  }
+  return exact;
+}
+
+// Filtered: the reduction (a polynomial computation) with semi-static
+// bounds, the roots and the planar test in BoundedDouble certified from
+// them (kernels/3d/reduction3.hpp, lift); inputs beyond the semi-static
+// range that powers of two cannot bring into it go through BoundedDouble
+// throughout; any uncertain sign reruns the exact build.
 template <>
 struct Evaluate3<precision::Filtered> {
-  using filter_number = BoundedDouble;
+  using filter_number = SemiStaticDouble;
 
   template <class Kernel>
   static Verdict run(const Kernel& kernel, const Grasp3& g, FilterStats* stats = nullptr) {
@@ -58,7 +128,10 @@ struct Evaluate3<precision::Filtered> {
                               FilterStats* stats = nullptr) {
     if (stats) ++stats->evaluations;
     try {
-      return verdict(kernel(fast));
+      if (semi_static_range_ok(fast)) return verdict(kernel(fast));
+      Grasp3View<filter_number> unit = fast;
+      if (rescale_to_unit_size(unit) && semi_static_range_ok(unit)) return verdict(kernel(unit));
+      return verdict(kernel(to_grasp3_view<BoundedDouble>(g)));
     } catch (const Uncertain&) {
     }
     if (stats) ++stats->fallbacks;

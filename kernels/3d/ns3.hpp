@@ -4,6 +4,9 @@
 // the slices. One template over the number type NT of the Grasp3View:
 //   double, Interval, BoundedDouble, MpfrNumber<B>  everything in NT, the
 //       slice roots included (fc::square_root);
+//   SemiStaticDouble (the filtered policy's first stage)  the reduction, a
+//       polynomial one, with semi-static error bounds; roots and the planar
+//       test in BoundedDouble, certified from the semi-static bounds;
 //   mpq_class  the reduction and every sign before the planar test exactly
 //       in rationals (the collinearity test, the D signs, the polyhedral
 //       slices); the planar test in mpq_class when no slice has a root (only
@@ -18,12 +21,12 @@ namespace fc {
 
 template <class PlanarKernel, class NT>
 bool reduced_force_closure(const PlanarKernel& planar, const Grasp3View<NT>& g) {
-  const Reduction3<NT> red = reduce3(g);
+  const Reduction3<NT> red = reduce3(g, Reduction3Scope::FirstFailure);
   if (red.kase != Reduction3Case::Planar) return false;
   if constexpr (std::is_same<NT, Rational>::value) {
     if (red.needs_roots()) return planar(planar_grasp<CORE::Expr>(red));
   }
-  return planar(planar_grasp<NT>(red));
+  return planar(planar_grasp<typename planar_number<NT>::type>(red));
 }
 
 // The reduction, then the paper's planar NS (divisions, flagged points).

@@ -50,6 +50,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -98,42 +99,63 @@ struct PlanarSlice {
 template <class NT>
 struct Reduction3 {
   Reduction3Case kase = Reduction3Case::CollinearContacts;
-  std::array<PlanarSlice<NT>, 3> slices;
+  std::array<SliceKind, 3> kinds{SliceKind::NotSliced, SliceKind::NotSliced, SliceKind::NotSliced};
+  // Only for the Planar case (left empty otherwise: nothing is built for a
+  // grasp that the necessary condition already decides).
+  std::optional<std::array<PlanarSlice<NT>, 3>> slices;
   bool needs_roots() const {
-    return slices[0].with_root() || slices[1].with_root() || slices[2].with_root();
+    return kinds[0] == SliceKind::CircularWedge || kinds[1] == SliceKind::CircularWedge ||
+           kinds[2] == SliceKind::CircularWedge;
   }
 };
 
-// Every contact's slice; the case is that of the first contact whose cone
-// does not cross P (the verdict does not depend on which one names it).
+// How much reduce3 computes: the kernels stop at the first contact whose
+// cone does not cross P (the verdict is then known); tests and statistics
+// ask for every contact's slice kind.
+enum class Reduction3Scope : std::uint8_t { FirstFailure, AllContacts };
+
+// The case is that of the first contact whose cone does not cross P (the
+// verdict does not depend on which one names it). Planar coordinates are
+// computed only when every cone crosses P.
 template <class NT>
-Reduction3<NT> reduce3(const Grasp3View<NT>& g) {
+Reduction3<NT> reduce3(const Grasp3View<NT>& g, Reduction3Scope scope = Reduction3Scope::AllContacts) {
   Reduction3<NT> out;
   const Vector3<NT> u = g.c[1].p - g.c[0].p;
   const Vector3<NT> w = g.c[2].p - g.c[0].p;
   const Vector3<NT> m = u.cross(w);
   if (sign(m[0]) == 0 && sign(m[1]) == 0 && sign(m[2]) == 0) return out;
-  const Vector3<NT> v = m.cross(u);
   const NT mm = m.dot(m);
 
-  out.slices[0].x = NT(0);
-  out.slices[0].y = NT(0);
-  out.slices[1].x = u.dot(u);
-  out.slices[1].y = NT(0);  // v is orthogonal to u
-  out.slices[2].x = w.dot(u);
-  out.slices[2].y = w.dot(v);
-
   out.kase = Reduction3Case::Planar;
+  std::array<CircularTerms<NT>, 3> terms;
+  std::array<std::optional<ConeSlice3<NT>>, 3> polyhedral;
   for (int i = 0; i < 3; ++i) {
     const Contact3View<NT>& c = g.c[i];
-    const ConeSlice3<NT> s = c.form == Contact3::Form::Circular ? circular_slice(c.n, c.mu, m, mm)
-                                                                : polyhedral_slice(c.edges, m);
-    PlanarSlice<NT>& p = out.slices[i];
-    p.kind = s.kind;
-    if (!crosses_plane(s.kind)) {
-      if (out.kase == Reduction3Case::Planar) out.kase = case_of(s.kind);
-      continue;
+    if (c.form == Contact3::Form::Circular) {
+      out.kinds[i] = circular_slice_kind(c.n, c.mu, m, mm, terms[i]);
+    } else {
+      polyhedral[i] = polyhedral_slice(c.edges, m);
+      out.kinds[i] = polyhedral[i]->kind;
     }
+    if (!crosses_plane(out.kinds[i]) && out.kase == Reduction3Case::Planar) {
+      out.kase = case_of(out.kinds[i]);
+      if (scope == Reduction3Scope::FirstFailure) return out;
+    }
+  }
+  if (out.kase != Reduction3Case::Planar) return out;
+
+  const Vector3<NT> v = m.cross(u);
+  auto& planar = out.slices.emplace();
+  planar[0].x = NT(0);
+  planar[0].y = NT(0);
+  planar[1].x = u.dot(u);
+  planar[1].y = NT(0);  // v is orthogonal to u
+  planar[2].x = w.dot(u);
+  planar[2].y = w.dot(v);
+  for (int i = 0; i < 3; ++i) {
+    const ConeSlice3<NT> s = polyhedral[i] ? *polyhedral[i] : circular_wedge(g.c[i].n, m, mm, terms[i]);
+    PlanarSlice<NT>& p = planar[i];
+    p.kind = s.kind;
     p.lx = s.left.dot(u);
     p.ly = s.left.dot(v);
     p.rx = s.right.dot(u);
@@ -143,16 +165,36 @@ Reduction3<NT> reduce3(const Grasp3View<NT>& g) {
   return out;
 }
 
-// The exact rationals of the reduction become CORE::Expr where a root
-// enters; every other number type computes its roots itself.
+// A number of the reduction as a number of the planar stage:
+//   Rational -> CORE::Expr where a root enters (exactly);
+//   SemiStaticDouble -> BoundedDouble, the filtered policy's hand-over: a
+//     semi-static value v of magnitude M is within kGamma M of the exact
+//     value (every reduction quantity is a polynomial of degree <= 10 with
+//     chains of at most 13 operations, within the 32 kGamma budgets), which is
+//     a certified enclosure, so the roots and the planar test continue in
+//     BoundedDouble;
+//   otherwise the same type.
 template <class RT, class NT>
 RT lift(const NT& x) {
   if constexpr (std::is_same<RT, NT>::value) {
     return x;
+  } else if constexpr (std::is_same<NT, SemiStaticDouble>::value && std::is_same<RT, BoundedDouble>::value) {
+    return BoundedDouble(x.value(), SemiStaticDouble::kGamma * x.magnitude());
   } else {
     return from_rational<RT>(x);
   }
 }
+
+// The number type of the planar stage after a reduction in NT (exact
+// rationals: see planar_grasp's callers for the CORE::Expr switch).
+template <class NT>
+struct planar_number {
+  using type = NT;
+};
+template <>
+struct planar_number<SemiStaticDouble> {
+  using type = BoundedDouble;  // semi-static has no root, no division
+};
 
 // The planar grasp of the slices of a Planar reduction, in number type RT
 // (not Rational if some slice has a root).
@@ -160,7 +202,7 @@ template <class RT, class NT>
 ConeGrasp<RT> planar_grasp(const Reduction3<NT>& red) {
   ConeGrasp<RT> out;
   for (int i = 0; i < 3; ++i) {
-    const PlanarSlice<NT>& s = red.slices[i];
+    const PlanarSlice<NT>& s = (*red.slices)[i];
     ConeContact<RT>& c = out.c[i];
     c.x = lift<RT>(s.x);
     c.y = lift<RT>(s.y);
