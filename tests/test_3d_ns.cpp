@@ -14,8 +14,8 @@
 // closure (any planar wrench is a combination of the three concurrent forces,
 // which balance, plus small interior perturbations that make torques of both
 // signs about the common point). On the circle the forces -P_i meet at the
-// centre, and -P1 + ... : 6/5 (-1, 0) + (3/5, -4/5) + (3/5, 4/5) = 0 with
-// positive weights, the three spanning R^2.
+// centre, and 6/5 (-1, 0) + (3/5, -4/5) + (3/5, 4/5) = 0 with positive
+// weights, the three spanning R^2.
 #include <map>
 
 #include "corpus/grasp.hpp"

@@ -12,6 +12,19 @@
 //       slices); the planar test in mpq_class when no slice has a root (only
 //       polyhedral cones), and in CORE::Expr (exact algebraic numbers) when
 //       some circular cone's slice has edges r ± sqrt(E) k.
+//
+// Measured (build/tests/fc_tests "[.3d-bench]", 2 cores under a load of
+// 6-10, so absolute figures are high and noisy): on 100,000 circular grasps
+// (sphere of radius 100, inward normals, mu = 1120/6351; 92% decided by a
+// cone missing the contact plane) ns per test: double 24-48, filtered
+// 100-120 (about 2.1x double, no exact fallback), exact 14-35 us (the D
+// signs in rationals settle most grasps). With mu = 3/2 (64% reach the
+// planar test, which then runs in CORE::Expr) exact costs 90-230 us per
+// grasp, double 117-157 ns. CORE::Expr is thus some 2-5 times dearer than
+// the 2D exact NS in rationals (47 us); it is only the fallback of the
+// filtered policy, which needed it on none of these grasps, so an exact
+// squaring of each planar predicate (one derivation per predicate, over
+// three distinct roots) was not worth its code.
 #pragma once
 
 #include "kernels/3d/reduction3.hpp"

@@ -211,12 +211,12 @@ ConeGrasp<RT> planar_grasp(const Reduction3<NT>& red) {
         // Rationals have no roots: the exact path uses CORE::Expr for these.
         throw std::logic_error("planar_grasp<Rational> of a slice with a square root");
       } else {
-      const RT ax = lift<RT>(s.lx), ay = lift<RT>(s.ly), bx = lift<RT>(s.rx), by = lift<RT>(s.ry);
-      const RT root = square_root(lift<RT>(s.disc));
-      c.lx = ax + root * bx;
-      c.ly = ay + root * by;
-      c.rx = ax - root * bx;
-      c.ry = ay - root * by;
+        const RT ax = lift<RT>(s.lx), ay = lift<RT>(s.ly), bx = lift<RT>(s.rx), by = lift<RT>(s.ry);
+        const RT root = square_root(lift<RT>(s.disc));
+        c.lx = ax + root * bx;
+        c.ly = ay + root * by;
+        c.rx = ax - root * bx;
+        c.ry = ay - root * by;
       }
     } else {
       c.lx = lift<RT>(s.lx);
