@@ -17,6 +17,7 @@
 #include <CGAL/FPU.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 #include "corpus/3d/grasp3.hpp"
@@ -25,6 +26,43 @@
 #include "predicates/precision.hpp"
 
 namespace fc {
+
+// The exact input brought near unit size by powers of two, which keeps the
+// verdict (positions by one common factor, each normal and edge by its own)
+// and is exact in rationals. Why: CORE::Expr, which decides the planar test
+// of circular slices, keeps a double estimate of each value, and with
+// positions near 2^+-600 those estimates underflow; CORE then writes a
+// warning to a file `Core_Diagnostics` in the working directory and exits
+// the process if it cannot. A kernel must do neither, so the exact build
+// never hands CORE numbers that far from 1.
+inline long binary_exponent(const mpq_class& q) {
+  if (sgn(q) == 0) return LONG_MIN;
+  return static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) -
+         static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2));
+}
+
+inline Grasp3 rescaled_to_unit_size(const Grasp3& in) {
+  Grasp3 g = in;
+  auto largest = [](const Vec3Q& v, long e) {
+    for (const mpq_class& x : v) e = std::max(e, binary_exponent(x));
+    return e;
+  };
+  auto scale = [](Vec3Q& v, long e) {
+    if (e == LONG_MIN || e == 0) return;
+    for (mpq_class& x : v) {
+      if (e > 0) mpq_div_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+      else mpq_mul_2exp(x.get_mpq_t(), x.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+    }
+  };
+  long positions = LONG_MIN;
+  for (const Contact3& c : g.contacts) positions = largest(c.p, positions);
+  for (Contact3& c : g.contacts) {
+    scale(c.p, positions);
+    if (c.form == Contact3::Form::Circular) scale(c.n, largest(c.n, LONG_MIN));
+    for (Vec3Q& e : c.edges) scale(e, largest(e, LONG_MIN));
+  }
+  return g;
+}
 
 template <class Policy>
 struct Evaluate3 {
@@ -44,6 +82,14 @@ struct Evaluate3<precision::Interval> {
     } catch (const Uncertain&) {
       return Verdict::Undecided;
     }
+  }
+};
+
+template <>
+struct Evaluate3<precision::Exact> {
+  template <class Kernel>
+  static Verdict run(const Kernel& kernel, const Grasp3& g, FilterStats* = nullptr) {
+    return verdict(kernel(to_grasp3_view<Rational>(rescaled_to_unit_size(g))));
   }
 };
 
@@ -135,7 +181,7 @@ struct Evaluate3<precision::Filtered> {
     } catch (const Uncertain&) {
     }
     if (stats) ++stats->fallbacks;
-    return verdict(kernel(to_grasp3_view<Rational>(g)));
+    return Evaluate3<precision::Exact>::run(kernel, g);
   }
 };
 
