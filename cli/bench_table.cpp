@@ -40,11 +40,14 @@ BenchRow time_row(const std::string& kernel, const std::string& precision, std::
 }
 
 BenchRow time_row_within(const std::string& kernel, const std::string& precision, std::size_t available,
-                         double budget_s, const std::function<std::size_t(std::size_t)>& body) {
+                         double budget_s, const std::function<std::size_t(std::size_t)>& body,
+                         const std::function<void(std::size_t)>& prepare) {
   const std::size_t probe = std::min<std::size_t>(available, 2000);
+  if (prepare) prepare(probe);
   const BenchRow trial = time_row(kernel, precision, probe, 1, [&] { return body(probe); });
   const std::size_t count = std::max(
       probe, std::min(available, static_cast<std::size_t>(budget_s * 1e9 / std::max(trial.ns_per_test, 1.0))));
+  if (prepare) prepare(count);
   return time_row(kernel, precision, count, count == available ? 3 : 1, [&] { return body(count); });
 }
 

@@ -27,9 +27,11 @@ BenchRow time_row(const std::string& kernel, const std::string& precision, std::
 
 // The same, on as many of `available` grasps as fit in about `budget_s`
 // seconds (probed on up to 2,000 first; all of them, best of three, when they
-// fit): body(count) tests the first `count`.
+// fit): body(count) tests the first `count`. prepare(count), if given, runs
+// before each timing, outside the clock (inputs a kernel is given ready).
 BenchRow time_row_within(const std::string& kernel, const std::string& precision, std::size_t available,
-                         double budget_s, const std::function<std::size_t(std::size_t count)>& body);
+                         double budget_s, const std::function<std::size_t(std::size_t count)>& body,
+                         const std::function<void(std::size_t count)>& prepare = {});
 
 // The table on stdout: every row's ns per test and its ratio to rows[0] (NS
 // in double, the baseline of both benchmarks);

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/classify_files.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
-#include "cli/progress.hpp"
 #include "corpus/grasps_io.hpp"
 #include "kernels/registry.hpp"
 
@@ -36,10 +36,6 @@ struct Options {
 };
 
 int run_classify(const Options& o) {
-  if (o.files.empty()) {
-    std::fputs("fcstudy classify: no input (name files, or - for standard input)\n", stderr);
-    return kExitBadInput;
-  }
   KernelOptions options;
   if (o.epsilon > 0) {
     if (o.kernel != "zc") {
@@ -57,53 +53,10 @@ int run_classify(const Options& o) {
     return kExitBadInput;
   }
 
-  // Read everything first: a bad line anywhere means no verdict anywhere,
-  // unless --keep-going.
-  std::vector<ReadResult> inputs;
-  bool any_error = false;
-  std::uint64_t total = 0;
-  for (const std::string& f : o.files) {
-    inputs.push_back(f == "-" ? read_grasps(std::cin, "<stdin>") : read_grasps_file(f));
-    any_error = any_error || !inputs.back().ok();
-    total += inputs.back().grasps.size();
-  }
-  for (const ReadResult& r : inputs)
-    for (const ReadError& e : r.errors) std::fprintf(stderr, "%s\n", e.message().c_str());
-  if (any_error && !o.keep_going) return kExitBadInput;
-
-  Progress progress("classify", total);
-  std::string out;
-  std::uint64_t done = 0;
-  for (const ReadResult& r : inputs) {
-    for (const ReadEntry& e : r.entries) {
-      if (!e.is_grasp) {
-        out += "!\n";
-        continue;
-      }
-      out += verdict_char(classifier->classify(r.grasps[e.index].grasp));
-      out += '\n';
-      if ((++done & 0x3fff) == 0) progress.update(done);
-      if (out.size() > (1u << 16)) {
-        std::fwrite(out.data(), 1, out.size(), stdout);
-        out.clear();
-      }
-    }
-  }
-  std::fwrite(out.data(), 1, out.size(), stdout);
-  std::fflush(stdout);
-  if (total > 0x3fff) progress.update(done);
-  progress.finish();
-
-  if (o.stats) {
-    const ClassifyStats& s = classifier->stats();
-    std::fprintf(stderr, "kernel=%s\nprecision=%s\ngrasps=%llu\nforce_closure=%llu\nundecided=%llu\n", o.kernel.c_str(),
-                 precision.name().c_str(), static_cast<unsigned long long>(s.grasps),
-                 static_cast<unsigned long long>(s.force_closure), static_cast<unsigned long long>(s.undecided));
-    std::fprintf(stderr, "filter_fallbacks=%llu\nlibrary_precision_errors=%llu\n",
-                 static_cast<unsigned long long>(s.filter.fallbacks),
-                 static_cast<unsigned long long>(s.library_precision_errors));
-  }
-  return any_error ? kExitBadInput : kExitOk;
+  const ClassifyRun run{"classify", o.stats, o.keep_going, o.kernel, precision.name()};
+  return classify_files(
+      run, o.files, [](std::istream& in, const std::string& name) { return read_grasps(in, name); },
+      [](const std::string& path) { return read_grasps_file(path); }, *classifier);
 }
 
 }  // namespace

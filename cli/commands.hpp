@@ -9,6 +9,8 @@
 namespace fc::cli {
 
 void add_classify_command(CommandLine& cli);
+void add_classify3d_command(CommandLine& cli);
+void add_bench3d_command(CommandLine& cli);
 void add_kernels_command(CommandLine& cli);
 void add_bench_command(CommandLine& cli);
 void add_reproduce_command(CommandLine& cli);

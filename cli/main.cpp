@@ -27,11 +27,13 @@ int main(int argc, char** argv) {
   // In the order the overview lists them.
   fc::cli::add_reproduce_command(cli);
   fc::cli::add_classify_command(cli);
+  fc::cli::add_classify3d_command(cli);
   fc::cli::add_corpus_command(cli);
   fc::cli::add_fuzz_command(cli);
   fc::cli::add_sweep_command(cli);
   fc::cli::add_kernels_command(cli);
   fc::cli::add_bench_command(cli);
+  fc::cli::add_bench3d_command(cli);
   try {
     return cli.run(argc, argv);
   } catch (const std::exception& e) {
