@@ -12,12 +12,14 @@ usage: scripts/run-fuzzers.sh [--seconds N] [--jobs N] [--harness NAME] [--no-bu
 
 Configures and builds the fuzz build (clang++-14, -DFC_FUZZ=ON, RelWithDebInfo;
 only the harness targets), then runs every harness for N seconds on a scratch
-copy of corpus/fuzz_seeds/<harness>/ with corpus/fuzz_seeds/grasps.dict.
+copy of corpus/fuzz_seeds/<harness>/ with corpus/fuzz_seeds/grasps.dict
+(grasps3.dict for verdict3_agreement).
 
   --seconds N     time per harness (default 30)
   --jobs N        parallel fuzzing processes per harness (libFuzzer -jobs=N
                   -workers=N; default 1). The machine has 2 cores.
-  --harness NAME  run only this harness (grasps_reader or verdict_agreement)
+  --harness NAME  run only this harness (grasps_reader, verdict_agreement
+                  or verdict3_agreement)
   --no-build      use the harnesses already built
   -h, --help      this text
 
@@ -53,7 +55,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 build_dir="${FC_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 work_dir="${FC_FUZZ_WORK_DIR:-$build_dir/fuzz-run}"
 cxx="${CXX:-clang++-14}"
-harnesses=(grasps_reader verdict_agreement)
+harnesses=(grasps_reader verdict_agreement verdict3_agreement)
 if [ -n "$only" ]; then
   case " ${harnesses[*]} " in *" $only "*) harnesses=("$only") ;;
     *) echo "run-fuzzers: no harness '$only' (there are: ${harnesses[*]})" >&2; exit 2 ;; esac
@@ -78,9 +80,11 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 # reader token like 1e99999 (a 330000-bit integer) costs about 50 ms in this
 # build, mostly the round trip through its 100000 digits, so 2 KB of them
 # take some 12 s; a verdict input is at most about 200 bytes and well under
-# a second.
-max_len() { case "$1" in grasps_reader) echo 2048 ;; verdict_agreement) echo 256 ;; esac; }
-timeout_s() { case "$1" in grasps_reader) echo 60 ;; verdict_agreement) echo 10 ;; esac; }
+# a second. A 3D verdict input (an `edges 4` line of Mixed numbers) is at most
+# about 420 bytes; its Text mode takes tokens like 1e99999 too.
+max_len() { case "$1" in grasps_reader) echo 2048 ;; verdict_agreement) echo 256 ;; verdict3_agreement) echo 512 ;; esac; }
+timeout_s() { case "$1" in grasps_reader) echo 60 ;; verdict_agreement) echo 10 ;; verdict3_agreement) echo 20 ;; esac; }
+dict() { case "$1" in verdict3_agreement) echo grasps3.dict ;; *) echo grasps.dict ;; esac; }
 
 failed=()
 summary=()
@@ -94,7 +98,7 @@ for h in "${harnesses[@]}"; do
   log="$dir/fuzz.log"
   echo "run-fuzzers: $h for ${seconds} s x $jobs job(s); log $log"
   args=(-max_total_time="$seconds" -timeout="$(timeout_s "$h")" -rss_limit_mb=2048
-        -max_len="$(max_len "$h")" -dict="$root/corpus/fuzz_seeds/grasps.dict"
+        -max_len="$(max_len "$h")" -dict="$root/corpus/fuzz_seeds/$(dict "$h")"
         -artifact_prefix="$dir/artifacts/" -print_final_stats=1)
   status=0
   if [ "$jobs" -gt 1 ]; then

@@ -30,16 +30,29 @@ target_compile_options(fc_fuzz_support
   # Coverage instrumentation without libFuzzer's main: the harness brings it.
   PRIVATE -fsanitize=fuzzer-no-link,${FC_FUZZ_SANITIZERS})
 
+# The 3D harness adds the `.grasps3` reader and its exact pointed-cone test;
+# the 3D kernels are headers over Eigen (CORE::Expr comes with CGAL).
+add_library(fc_fuzz_support3 STATIC
+  ${PROJECT_SOURCE_DIR}/corpus/3d/grasps3_io.cpp
+  ${PROJECT_SOURCE_DIR}/corpus/3d/pointed_cone.cpp)
+target_link_libraries(fc_fuzz_support3 PUBLIC fc_fuzz_support Eigen3::Eigen)
+target_compile_options(fc_fuzz_support3 PRIVATE -fsanitize=fuzzer-no-link,${FC_FUZZ_SANITIZERS})
+
 # One executable per harness; its source defines LLVMFuzzerTestOneInput.
 function(fc_add_fuzzer name)
+  set(support fc_fuzz_support)
+  if(ARGC GREATER 1)
+    set(support ${ARGV1})
+  endif()
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE fc_fuzz_support)
+  target_link_libraries(${name} PRIVATE ${support})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,${FC_FUZZ_SANITIZERS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,${FC_FUZZ_SANITIZERS})
 endfunction()
 
 fc_add_fuzzer(grasps_reader_fuzzer)
 fc_add_fuzzer(verdict_agreement_fuzzer)
+fc_add_fuzzer(verdict3_agreement_fuzzer fc_fuzz_support3)
 
 # Writes the binary seeds of corpus/fuzz_seeds/verdict_agreement/ from the
 # grasps listed in its source, in the byte format of grasp_line_from_bytes.hpp.
