@@ -106,7 +106,9 @@ for h in "${harnesses[@]}"; do
     # copies a job's log into its own output when the job ends.
     (cd "$dir" && "$exe" "${args[@]}" -jobs="$jobs" -workers="$jobs" corpus >"$log" 2>&1) || status=$?
   else
-    "$exe" "${args[@]}" "$dir/corpus" >"$log" 2>&1 || status=$?
+    # In the scratch directory too: a file a library writes into the working
+    # directory (CORE's Core_Diagnostics) lands there, not in the caller's.
+    (cd "$dir" && "$exe" "${args[@]}" corpus >"$log" 2>&1) || status=$?
   fi
   found=$(find "$dir/artifacts" -type f | sort)
   last=$(grep -E '^#[0-9]+' "$log" | grep -E 'cov:' | tail -1 || true)

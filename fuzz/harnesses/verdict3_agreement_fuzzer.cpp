@@ -10,12 +10,14 @@
 //   double and mpfr at 2..128 bits run     (their verdicts may be wrong; they
 //                                           must not crash or invoke UB)
 //
-// and exact ns3 == exact ns3-hom (the same reduction, two planar tests that
+// and no evaluation writes CORE's Core_Diagnostics file; exact ns3 == exact ns3-hom (the same reduction, two planar tests that
 // are both exact-correct). On a ScaledSmall input the exact verdict must not
 // change when positions and directions are scaled by powers of two.
 //
 // A violation prints the line and aborts, which libFuzzer reports as a crash
 // and saves as an input to reproduce it with.
+#include <sys/stat.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -50,11 +52,34 @@ void require(bool ok, const std::string& what) {
 
 std::string verdict_name(Verdict v) { return std::string(1, fc::verdict_char(v)); }
 
+// CORE::Expr reports trouble (a divisor whose double estimate is 0, an
+// underflowed estimate) by appending to `Core_Diagnostics` in the working
+// directory, and may exit. A kernel does no I/O, so a file that appears or
+// grows during an evaluation is a violation; its size is taken at start-up
+// (an old file from an earlier run is left alone).
+long long core_diagnostics_size() {
+  struct stat st;
+  return ::stat("Core_Diagnostics", &st) == 0 ? static_cast<long long>(st.st_size) : -1;
+}
+long long core_diagnostics_baseline = -1;
+// FC_FUZZ_ALLOW_CORE_DIAGNOSTICS=1 looks past this finding (to search for
+// others while it is open); the default, and CI, enforce it.
+bool allow_core_diagnostics = false;
+
+void require_core_quiet(const char* kernel, const char* policy) {
+  if (allow_core_diagnostics) return;
+  const long long now = core_diagnostics_size();
+  if (now != core_diagnostics_baseline)
+    violation(std::string(kernel) + " under " + policy + ": CORE wrote to Core_Diagnostics in the working directory");
+}
+
 template <class Kernel>
 Verdict check_policies(const char* name, const Kernel& kernel, const fc::Grasp3& g, int mpfr_bits) {
   using namespace fc::precision;
   const Verdict exact = fc::evaluate3<Exact>(kernel, g);
+  require_core_quiet(name, "exact");
   const Verdict filtered = fc::evaluate3<Filtered>(kernel, g);
+  require_core_quiet(name, "filtered");
   require(filtered == exact, std::string(name) + ": filtered says " + verdict_name(filtered) +
                                  ", exact says " + verdict_name(exact));
   const Verdict interval = fc::evaluate3<Interval>(kernel, g);
@@ -105,6 +130,9 @@ bool holds_numbers(const fc::Grasp3& g, const fc::fuzz::DecodedGrasp3Line& d) {
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   fc::fuzz::use_plain_allocator_for_gmp();
+  core_diagnostics_baseline = core_diagnostics_size();
+  const char* allow = std::getenv("FC_FUZZ_ALLOW_CORE_DIAGNOSTICS");
+  allow_core_diagnostics = allow && std::string(allow) == "1";
   return 0;
 }
 
@@ -139,6 +167,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::optional<fc::Grasp3> u = fc::parse_grasp3_line(unscaled_line, &why);
     require(u.has_value(), "the reader rejected the unscaled line: " + why + " (" + unscaled_line + ")");
     const Verdict unscaled = fc::evaluate3<fc::precision::Exact>(fc::Ns3HomogeneousKernel{}, *u);
+    require_core_quiet("ns3-hom", "exact (unscaled line)");
     require(unscaled == exact, "scaling by 2^" + std::to_string(d.position_exponent) + " (positions) and 2^" +
                                    std::to_string(d.direction_exponent) + " (directions) changed exact ns3-hom from " +
                                    verdict_name(unscaled) + " to " + verdict_name(exact) + " (unscaled: " +
