@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/output_file.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "corpus/degenerate_corpus.hpp"
@@ -99,32 +100,6 @@ std::shared_ptr<SampleArgs> add_sample_options(CLI::App& app, std::uint64_t min_
 }
 
 // stdout or a file; reports a failure to open.
-struct Output {
-  std::unique_ptr<std::ofstream> file;
-  std::ostream* out = &std::cout;
-  std::string name = "stdout";
-
-  bool open(const std::string& path, const char* me) {
-    if (path.empty() || path == "-") return true;
-    file = std::make_unique<std::ofstream>(path, std::ios::binary);
-    if (!*file) {
-      std::fprintf(stderr, "%s: cannot write %s\n", me, path.c_str());
-      return false;
-    }
-    out = file.get();
-    name = path;
-    return true;
-  }
-  bool finish(const char* me) {
-    out->flush();
-    if (file) file->close();
-    if ((file && !*file) || (!file && !*out)) {
-      std::fprintf(stderr, "%s: error writing %s\n", me, name.c_str());
-      return false;
-    }
-    return true;
-  }
-};
 
 std::string header_line(const SampleArgs& s, const char* what) {
   return std::string("fcstudy corpus ") + what + ": object " + s.object->name + ", seed " + std::to_string(s.seed) +
@@ -141,7 +116,7 @@ int objects_command() {
 int sample_command(const SampleArgs& s) {
   const char* me = "fcstudy corpus sample";
   const std::vector<Contact> contacts = sample_contacts(*s.object, s.n, s.seed, s.mu);
-  Output out;
+  OutputFile out;
   if (!out.open(s.output, me)) return kExitFailure;
   *out.out << "# " << header_line(s, "sample") << "\n# x y nx ny (point, inward normal; exact numbers)\n";
   for (const Contact& c : contacts)
@@ -153,7 +128,7 @@ int sample_command(const SampleArgs& s) {
 int triples_command(const SampleArgs& s) {
   const char* me = "fcstudy corpus triples";
   const std::vector<Contact> contacts = sample_contacts(*s.object, s.n, s.seed, s.mu);
-  Output out;
+  OutputFile out;
   if (!out.open(s.output, me)) return kExitFailure;
   const std::size_t total = triple_count(contacts.size());
   *out.out << "# " << header_line(s, "triples") << "\n# all C(" << s.n << ", 3) = " << total
@@ -193,7 +168,7 @@ int gen_command(const GenArgs& g) {
   const bool expected = g.expected;
   std::unique_ptr<Classifier> reference;
   if (expected) reference = std::make_unique<Classifier>("hull-exact", PrecisionChoice{PrecisionChoice::Kind::Exact});
-  Output out;
+  OutputFile out;
   if (!out.open(g.output, me)) return kExitFailure;
   const std::uint64_t total = n * families.size();
   Progress progress("corpus gen", total);
@@ -249,6 +224,8 @@ void add_corpus_command(CommandLine& cli) {
                 "append each grasp's exact verdict (hull-exact), making the\nfile a regression corpus");
   add_path(*gen, "-o,--output", g->output, "FILE", "output file, - for stdout (default stdout)");
   cli.on_run(gen, [g] { return gen_command(*g); });
+
+  add_corpus3d_commands(cli, *corpus);
 }
 
 }  // namespace fc::cli

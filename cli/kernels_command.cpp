@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "kernels/3d/registry3.hpp"
 #include "kernels/registry.hpp"
 #include "support/csv.hpp"
 
@@ -11,19 +12,35 @@ namespace fc::cli {
 
 namespace {
 
+// Each catalogue with the command that runs its kernels: the planar ones
+// (`classify`, .grasps) and the spatial ones (`classify3d`, .grasps3).
+struct Catalogue {
+  const char* command;
+  const char* title;
+  const std::vector<KernelInfo>& kernels;
+};
+
 int list_kernels(bool csv) {
+  const Catalogue catalogues[] = {
+      {"classify", "Planar three-contact kernels (fcstudy classify, .grasps)", kernel_catalog()},
+      {"classify3d", "Spatial three-contact kernels (fcstudy classify3d, .grasps3)", kernel3_catalog()},
+  };
   if (csv) {
-    write_csv_row(std::cout, {"name", "precisions", "source", "summary", "blind_spot"});
-    for (const KernelInfo& k : kernel_catalog())
-      write_csv_row(std::cout, {k.name, precision_list(k), k.source, k.summary, k.blind_spot});
+    write_csv_row(std::cout, {"name", "precisions", "source", "summary", "blind_spot", "command"});
+    for (const Catalogue& c : catalogues)
+      for (const KernelInfo& k : c.kernels)
+        write_csv_row(std::cout, {k.name, precision_list(k), k.source, k.summary, k.blind_spot, c.command});
     std::cout.flush();
     return std::cout ? kExitOk : kExitFailure;
   }
-  for (const KernelInfo& k : kernel_catalog()) {
-    std::printf("%-11s %s\n", k.name.c_str(), k.summary.c_str());
-    std::printf("%-11s   from:       %s\n", "", k.source.c_str());
-    std::printf("%-11s   precisions: %s\n", "", precision_list(k).c_str());
-    if (!k.blind_spot.empty()) std::printf("%-11s   limits:     %s\n", "", k.blind_spot.c_str());
+  for (const Catalogue& c : catalogues) {
+    std::printf("%s%s\n\n", &c == catalogues ? "" : "\n", c.title);
+    for (const KernelInfo& k : c.kernels) {
+      std::printf("%-11s %s\n", k.name.c_str(), k.summary.c_str());
+      std::printf("%-11s   from:       %s\n", "", k.source.c_str());
+      std::printf("%-11s   precisions: %s\n", "", precision_list(k).c_str());
+      if (!k.blind_spot.empty()) std::printf("%-11s   limits:     %s\n", "", k.blind_spot.c_str());
+    }
   }
   return kExitOk;
 }
@@ -32,12 +49,13 @@ int list_kernels(bool csv) {
 
 void add_kernels_command(CommandLine& cli) {
   CLI::App* app = cli.add_command(cli.root(), "kernels", "list the force-closure tests, their sources and precisions",
-                                  "Lists every force-closure kernel: name, what it does, where it comes from,\n"
-                                  "the precisions it runs in and what it cannot distinguish.");
+                                  "Lists every force-closure kernel, planar (classify) and spatial (classify3d):\n"
+                                  "name, what it does, where it comes from, the precisions it runs in and what\n"
+                                  "it cannot distinguish.");
   auto csv = std::make_shared<bool>(false);
   app->add_flag("--csv", *csv,
-                "one machine-readable row a kernel (name,precisions,source,summary,blind_spot;\n"
-                "RFC 4180 quoting) instead of the text listing");
+                "one machine-readable row a kernel (name,precisions,source,summary,blind_spot,\n"
+                "command: classify or classify3d; RFC 4180 quoting) instead of the text listing");
   cli.on_run(app, [csv] { return list_kernels(*csv); });
 }
 

@@ -215,12 +215,13 @@ assert [(r[0], r[1], int(r[2]), int(r[5])) for r in rows[1:]] == \
 ' "$tmp/bench.csv" "$tmp/bench.json"
 "$bin" kernels >"$tmp/kernels.txt"
 "$bin" kernels --csv >"$tmp/kernels.csv"
-check "kernels csv: one row a kernel, five fields, names as listed" python3 -c '
+check "kernels csv: one row a kernel, six fields, names as listed" python3 -c '
 import csv, sys
 rows = list(csv.reader(open(sys.argv[1], newline="")))
-names = [l.split()[0] for l in open(sys.argv[2]) if l[0] not in " \n"]
-assert rows[0] == ["name", "precisions", "source", "summary", "blind_spot"], rows[0]
-assert all(len(r) == 5 for r in rows), [r for r in rows if len(r) != 5]
+names = [l.split()[0] for l in open(sys.argv[2]) if l[0] not in " \n" and not l.startswith(("Planar ", "Spatial "))]
+assert rows[0] == ["name", "precisions", "source", "summary", "blind_spot", "command"], rows[0]
+assert all(len(r) == 6 for r in rows), [r for r in rows if len(r) != 6]
+assert {r[5] for r in rows[1:]} == {"classify", "classify3d"}
 assert [r[0] for r in rows[1:]] == names, ([r[0] for r in rows[1:]], names)
 assert any("," in r[1] for r in rows[1:])  # a quoted field with a comma read back whole
 ' "$tmp/kernels.csv" "$tmp/kernels.txt"

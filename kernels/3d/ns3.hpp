@@ -37,7 +37,15 @@ bool reduced_force_closure(const PlanarKernel& planar, const Grasp3View<NT>& g) 
   const Reduction3<NT> red = reduce3(g, Reduction3Scope::FirstFailure);
   if (red.kase != Reduction3Case::Planar) return false;
   if constexpr (std::is_same<NT, Rational>::value) {
-    if (red.needs_roots()) return planar(planar_grasp<CORE::Expr>(red));
+    // Slices with irrational edges: the planar test in exact algebraic
+    // numbers, and there always the division-free variant. Both variants
+    // give the exact verdict in exact arithmetic (the tests check that they
+    // agree everywhere else), but the paper's divides, and CORE's double
+    // filter writes a warning to a file `Core_Diagnostics` whenever a
+    // divisor's estimate underflows to zero (mu = 1e-165 does it; found by
+    // the 3D verdict fuzzer): I/O a kernel must not do. The division-free
+    // test never divides.
+    if (red.needs_roots()) return NsHomogeneousKernel()(planar_grasp<CORE::Expr>(red));
   }
   return planar(planar_grasp<typename planar_number<NT>::type>(red));
 }
