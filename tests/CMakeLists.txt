@@ -23,3 +23,5 @@ add_subdirectory(layers)
 # House rules: no source cites a document the repository lacks; no library
 # file over about 600 lines.
 add_test(NAME house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_test.sh ${CMAKE_SOURCE_DIR})
+# The 3D commands end to end: classify3d, corpus gen3d, bench3d.
+add_test(NAME cli3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_test.sh $<TARGET_FILE:fcstudy>)
