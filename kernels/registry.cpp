@@ -199,10 +199,26 @@ const KernelInfo* find_kernel(std::string_view name) {
   return nullptr;
 }
 
-std::string kernel_names() {
+std::string names_of(const std::vector<KernelInfo>& catalog) {
   std::string names;
-  for (const KernelInfo& k : kernel_catalog()) names += (names.empty() ? "" : ", ") + k.name;
+  for (const KernelInfo& k : catalog) names += (names.empty() ? "" : ", ") + k.name;
   return names;
+}
+
+std::string kernel_names() { return names_of(kernel_catalog()); }
+
+const KernelInfo& checked_kernel(const std::vector<KernelInfo>& catalog, std::string_view name,
+                                 const PrecisionChoice& precision, const char* what) {
+  const KernelInfo* k = nullptr;
+  for (const KernelInfo& c : catalog)
+    if (c.name == name) k = &c;
+  if (!k)
+    throw std::invalid_argument(std::string("unknown ") + what + " '" + std::string(name) +
+                                "' (known: " + names_of(catalog) + ")");
+  if (!runs_in(*k, precision.kind))
+    throw std::invalid_argument("kernel '" + k->name + "' does not run in precision '" + precision.name() +
+                                "' (it supports: " + precision_list(*k) + ")");
+  return *k;
 }
 
 bool runs_in(const KernelInfo& k, Kind kind) {
@@ -223,11 +239,7 @@ std::string precision_list(const KernelInfo& k) {
 }
 
 Classifier::Classifier(std::string_view kernel, const PrecisionChoice& precision, const KernelOptions& options)
-    : info_(find_kernel(kernel)), precision_(precision) {
-  if (!info_) throw std::invalid_argument("unknown kernel '" + std::string(kernel) + "' (known: " + kernel_names() + ")");
-  if (!runs_in(*info_, precision.kind))
-    throw std::invalid_argument("kernel '" + info_->name + "' does not run in precision '" + precision.name() +
-                                "' (it supports: " + precision_list(*info_) + ")");
+    : info_(&checked_kernel(kernel_catalog(), kernel, precision, "kernel")), precision_(precision) {
   if (!(options.zc_epsilon > 0))
     throw std::invalid_argument("epsilon must be a positive number");
   run_ = find_entry(kernel)->bind(precision, options);

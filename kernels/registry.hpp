@@ -49,6 +49,13 @@ std::string kernel_names();                       // "ns, ns-hom, ...", catalogu
 // Whether the kernel has a build in that precision (mpfr:BITS: any_mpfr).
 bool runs_in(const KernelInfo& k, PrecisionChoice::Kind kind);
 
+// For any catalogue (this one, the 3D one): the names, comma-separated, and
+// the kernel `name` if it runs in `precision`; else std::invalid_argument
+// naming what is wrong and what is allowed (`what`: "kernel", "3D kernel").
+std::string names_of(const std::vector<KernelInfo>& catalog);
+const KernelInfo& checked_kernel(const std::vector<KernelInfo>& catalog, std::string_view name,
+                                 const PrecisionChoice& precision, const char* what);
+
 // Counters a classification run reports with --stats.
 struct ClassifyStats {
   std::uint64_t grasps = 0;

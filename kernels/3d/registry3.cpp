@@ -142,19 +142,10 @@ const KernelInfo* find_kernel3(std::string_view name) {
   return e ? &kernel3_catalog()[static_cast<std::size_t>(e - entries3().data())] : nullptr;
 }
 
-std::string kernel3_names() {
-  std::string names;
-  for (const KernelInfo& k : kernel3_catalog()) names += (names.empty() ? "" : ", ") + k.name;
-  return names;
-}
+std::string kernel3_names() { return names_of(kernel3_catalog()); }
 
 Classifier3::Classifier3(std::string_view kernel, const PrecisionChoice& precision, const Kernel3Options& options)
-    : info_(find_kernel3(kernel)) {
-  if (!info_)
-    throw std::invalid_argument("unknown 3D kernel '" + std::string(kernel) + "' (known: " + kernel3_names() + ")");
-  if (!runs_in(*info_, precision.kind))
-    throw std::invalid_argument("kernel '" + info_->name + "' does not run in precision '" + precision.name() +
-                                "' (it supports: " + precision_list(*info_) + ")");
+    : info_(&checked_kernel(kernel3_catalog(), kernel, precision, "3D kernel")) {
   if (options.facets < kMinPyramidFacets || options.facets > kMaxPyramidFacets)
     throw std::invalid_argument("facets must be from " + std::to_string(kMinPyramidFacets) + " to " +
                                 std::to_string(kMaxPyramidFacets));
