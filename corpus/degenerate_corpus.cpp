@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "corpus/dyadic.hpp"
+#include "corpus/family_list.hpp"
 #include "support/integer_text.hpp"
 #include "corpus/grasp_families.hpp"
 
@@ -136,27 +137,9 @@ std::optional<FamilySpec> parse_family(std::string_view text, std::string* why) 
 }
 
 std::optional<std::vector<FamilySpec>> parse_family_list(std::string_view text, std::string* why) {
-  std::vector<FamilySpec> out;
-  if (text == "all") {
-    for (const FamilyInfo& f : corpus_families()) out.push_back(FamilySpec{f.family, 0});
-    return out;
-  }
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::string_view item = text.substr(start, comma == std::string_view::npos ? comma : comma - start);
-    const auto f = parse_family(item, why);
-    if (!f) return std::nullopt;
-    for (const FamilySpec& seen : out)
-      if (seen == *f) {
-        if (why) *why = "family '" + f->name() + "' is listed twice";
-        return std::nullopt;
-      }
-    out.push_back(*f);
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return out;
+  std::vector<FamilySpec> all;
+  for (const FamilyInfo& f : corpus_families()) all.push_back(FamilySpec{f.family, 0});
+  return parse_family_list_of(text, why, all, parse_family);
 }
 
 mpq_class ulp_of(const mpq_class& v) {

@@ -8,6 +8,7 @@
 #include "corpus/3d/pointed_cone.hpp"
 #include "corpus/degenerate_corpus.hpp"  // ulp_of
 #include "corpus/dyadic.hpp"
+#include "corpus/family_list.hpp"
 
 namespace fc {
 namespace {
@@ -211,27 +212,9 @@ std::optional<FamilySpec3> parse_family3(std::string_view text, std::string* why
 }
 
 std::optional<std::vector<FamilySpec3>> parse_family3_list(std::string_view text, std::string* why) {
-  std::vector<FamilySpec3> out;
-  if (text == "all") {
-    for (const FamilyInfo3& f : families3()) out.push_back(FamilySpec3{f.family, 0, ConeChoice::Either});
-    return out;
-  }
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = text.find(',', start);
-    const std::string_view item = text.substr(start, comma == std::string_view::npos ? comma : comma - start);
-    const auto f = parse_family3(item, why);
-    if (!f) return std::nullopt;
-    for (const FamilySpec3& seen : out)
-      if (seen == *f) {
-        if (why) *why = "family '" + f->name() + "' is listed twice";
-        return std::nullopt;
-      }
-    out.push_back(*f);
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return out;
+  std::vector<FamilySpec3> all;
+  for (const FamilyInfo3& f : families3()) all.push_back(FamilySpec3{f.family, 0, ConeChoice::Either});
+  return parse_family_list_of(text, why, all, parse_family3);
 }
 
 FamilyGrasp3 make_corpus_grasp3(const FamilySpec3& family, std::uint64_t seed, std::uint64_t index) {
