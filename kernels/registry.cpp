@@ -12,6 +12,7 @@
 #include "kernels/llc/llc.hpp"
 #include "kernels/ns/ns.hpp"
 #include "kernels/qhull.hpp"
+#include "kernels/registry_entries.hpp"
 #include "kernels/zc/zc.hpp"
 #include "kernels/zw/zw.hpp"
 
@@ -176,28 +177,21 @@ const std::vector<Entry>& entries() {
   return table;
 }
 
-const Entry* find_entry(std::string_view name) {
-  for (const Entry& e : entries())
-    if (e.info.name == name) return &e;
-  return nullptr;
-}
 
 }  // namespace
 
 const std::vector<KernelInfo>& kernel_catalog() {
-  static const std::vector<KernelInfo> catalog = [] {
-    std::vector<KernelInfo> out;
-    for (const Entry& e : entries()) out.push_back(e.info);
-    return out;
-  }();
+  static const std::vector<KernelInfo> catalog = infos_of(entries());
   return catalog;
 }
 
-const KernelInfo* find_kernel(std::string_view name) {
-  for (const KernelInfo& k : kernel_catalog())
+const KernelInfo* find_in(const std::vector<KernelInfo>& catalog, std::string_view name) {
+  for (const KernelInfo& k : catalog)
     if (k.name == name) return &k;
   return nullptr;
 }
+
+const KernelInfo* find_kernel(std::string_view name) { return find_in(kernel_catalog(), name); }
 
 std::string names_of(const std::vector<KernelInfo>& catalog) {
   std::string names;
@@ -209,9 +203,7 @@ std::string kernel_names() { return names_of(kernel_catalog()); }
 
 const KernelInfo& checked_kernel(const std::vector<KernelInfo>& catalog, std::string_view name,
                                  const PrecisionChoice& precision, const char* what) {
-  const KernelInfo* k = nullptr;
-  for (const KernelInfo& c : catalog)
-    if (c.name == name) k = &c;
+  const KernelInfo* k = find_in(catalog, name);
   if (!k)
     throw std::invalid_argument(std::string("unknown ") + what + " '" + std::string(name) +
                                 "' (known: " + names_of(catalog) + ")");
@@ -242,7 +234,7 @@ Classifier::Classifier(std::string_view kernel, const PrecisionChoice& precision
     : info_(&checked_kernel(kernel_catalog(), kernel, precision, "kernel")), precision_(precision) {
   if (!(options.zc_epsilon > 0))
     throw std::invalid_argument("epsilon must be a positive number");
-  run_ = find_entry(kernel)->bind(precision, options);
+  run_ = find_entry_in(entries(), kernel)->bind(precision, options);
 }
 
 Verdict Classifier::classify(const Grasp& g) {

@@ -53,6 +53,7 @@ bool runs_in(const KernelInfo& k, PrecisionChoice::Kind kind);
 // the kernel `name` if it runs in `precision`; else std::invalid_argument
 // naming what is wrong and what is allowed (`what`: "kernel", "3D kernel").
 std::string names_of(const std::vector<KernelInfo>& catalog);
+const KernelInfo* find_in(const std::vector<KernelInfo>& catalog, std::string_view name);  // nullptr if absent
 const KernelInfo& checked_kernel(const std::vector<KernelInfo>& catalog, std::string_view name,
                                  const PrecisionChoice& precision, const char* what);
 

@@ -10,6 +10,7 @@
 #include "kernels/3d/qhull6.hpp"
 #include "kernels/3d/zc6.hpp"
 #include "kernels/3d/zw6.hpp"
+#include "kernels/registry_entries.hpp"
 #include "predicates/mpfr_number.hpp"
 
 namespace fc {
@@ -120,27 +121,15 @@ const std::vector<Entry3>& entries3() {
   return table;
 }
 
-const Entry3* find_entry3(std::string_view name) {
-  for (const Entry3& e : entries3())
-    if (e.info.name == name) return &e;
-  return nullptr;
-}
 
 }  // namespace
 
 const std::vector<KernelInfo>& kernel3_catalog() {
-  static const std::vector<KernelInfo> catalog = [] {
-    std::vector<KernelInfo> out;
-    for (const Entry3& e : entries3()) out.push_back(e.info);
-    return out;
-  }();
+  static const std::vector<KernelInfo> catalog = infos_of(entries3());
   return catalog;
 }
 
-const KernelInfo* find_kernel3(std::string_view name) {
-  const Entry3* e = find_entry3(name);
-  return e ? &kernel3_catalog()[static_cast<std::size_t>(e - entries3().data())] : nullptr;
-}
+const KernelInfo* find_kernel3(std::string_view name) { return find_in(kernel3_catalog(), name); }
 
 std::string kernel3_names() { return names_of(kernel3_catalog()); }
 
@@ -150,7 +139,7 @@ Classifier3::Classifier3(std::string_view kernel, const PrecisionChoice& precisi
     throw std::invalid_argument("facets must be from " + std::to_string(kMinPyramidFacets) + " to " +
                                 std::to_string(kMaxPyramidFacets));
   if (!(options.zc_epsilon > 0)) throw std::invalid_argument("epsilon must be a positive number");
-  run_ = find_entry3(kernel)->bind(precision, options);
+  run_ = find_entry_in(entries3(), kernel)->bind(precision, options);
 }
 
 Verdict Classifier3::classify(const Grasp3& g) {
