@@ -58,6 +58,35 @@ fc_layer(support DEPS OpenMP::OpenMP_CXX)
 fc_layer(predicates DEPS CGAL::CGAL PkgConfig::GMP PkgConfig::MPFR Eigen3::Eigen)
 target_include_directories(fc_predicates PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 fc_layer(corpus DEPS fc_predicates fc_support)
+# The built-in 3D objects (corpus/3d/builtin_objects3.cpp): six meshes of
+# CGAL's example data, which Debian ships in libcgal-demo. Only those six are
+# extracted, at configure time, into the build tree (never the source tree);
+# nothing is downloaded. Without the package the build still works and
+# `fcstudy corpus3d` says which package to install.
+set(FC_BUILTIN_MESHES elephant.off fandisk.off hand.off knot.off pinion.off femur.off)
+set(FC_CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz CACHE FILEPATH
+    "CGAL's example data (Debian package libcgal-demo), source of the built-in 3D meshes")
+set(FC_MESH_BUILD_DIR ${PROJECT_BINARY_DIR}/data/meshes)
+set(FC_MESH_INSTALL_DIR ${CMAKE_INSTALL_FULL_DATADIR}/fcstudy/meshes)
+set(fc_mesh_patterns "")
+set(fc_mesh_files "")
+set(fc_meshes_missing FALSE)
+foreach(m IN LISTS FC_BUILTIN_MESHES)
+  list(APPEND fc_mesh_patterns data/meshes/${m})
+  list(APPEND fc_mesh_files ${FC_MESH_BUILD_DIR}/${m})
+  if(NOT EXISTS ${FC_MESH_BUILD_DIR}/${m})
+    set(fc_meshes_missing TRUE)
+  endif()
+endforeach()
+if(fc_meshes_missing AND EXISTS ${FC_CGAL_DATA_ARCHIVE})
+  file(ARCHIVE_EXTRACT INPUT ${FC_CGAL_DATA_ARCHIVE} DESTINATION ${PROJECT_BINARY_DIR} PATTERNS ${fc_mesh_patterns})
+elseif(fc_meshes_missing)
+  message(WARNING "${FC_CGAL_DATA_ARCHIVE} not found: the built-in 3D objects need Debian's libcgal-demo package "
+          "(scripts/install-deps.sh installs it; then re-run cmake)")
+endif()
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/corpus/3d/builtin_objects3.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             FC_MESH_BUILD_DIR="${FC_MESH_BUILD_DIR}" FC_MESH_INSTALL_DIR="${FC_MESH_INSTALL_DIR}")
+install(FILES ${fc_mesh_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/fcstudy/meshes OPTIONAL)
 fc_layer(kernels DEPS fc_corpus fc_predicates Qhull::qhull_r PkgConfig::CCD ${GLPK_LIBRARY})
 target_include_directories(fc_kernels PRIVATE ${GLPK_INCLUDE_DIR})
 # nlohmann-json is header-only and used by the writers' .cpp files (through

@@ -7,6 +7,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libeigen3-dev
   catch2 libqhull-dev libccd-dev libglpk-dev
   libcli11-dev nlohmann-json3-dev
+  libcgal-demo
   python3
   clang-14 libclang-rt-14-dev libomp-14-dev
 )
