@@ -16,6 +16,7 @@ void add_bench_command(CommandLine& cli);
 void add_reproduce_command(CommandLine& cli);
 void add_corpus_command(CommandLine& cli);
 void add_corpus3d_commands(CommandLine& cli, CLI::App& corpus);  // `corpus families3`, `corpus gen3d`
+void add_corpus3d_command(CommandLine& cli);                      // `corpus3d objects | sample | triples`
 void add_fuzz_command(CommandLine& cli);
 void add_fuzz_report_command(CommandLine& cli, CLI::App& fuzz);  // `fcstudy fuzz report`
 void add_sweep_command(CommandLine& cli);

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   fc::cli::add_classify_command(cli);
   fc::cli::add_classify3d_command(cli);
   fc::cli::add_corpus_command(cli);
+  fc::cli::add_corpus3d_command(cli);
   fc::cli::add_fuzz_command(cli);
   fc::cli::add_sweep_command(cli);
   fc::cli::add_kernels_command(cli);

@@ -25,3 +25,5 @@ add_subdirectory(layers)
 add_test(NAME house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_test.sh ${CMAKE_SOURCE_DIR})
 # The 3D commands end to end: classify3d, corpus gen3d, bench3d.
 add_test(NAME cli3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_test.sh $<TARGET_FILE:fcstudy>)
+# The mesh commands end to end: corpus3d objects, sample, triples.
+add_test(NAME cli_mesh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mesh_test.sh $<TARGET_FILE:fcstudy>)
