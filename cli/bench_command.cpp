@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "corpus/circle_sampler.hpp"
+#include "corpus/degenerate_corpus.hpp"
 #include "kernels/evaluate.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/ns/ns.hpp"
@@ -28,22 +29,72 @@ const char* const kDescription =
     "100, mu = 1120/6351) and prints ns per test and the ratio to NS in double, all\n"
     "from this one run. Kernels in exact arithmetic or outside libraries run on the\n"
     "first M of the same grasps. Also reports every kernel's force-closure count on\n"
-    "the timed grasps.";
+    "the timed grasps. Then ns-hom per family (these circle grasps, and K grasps of\n"
+    "each family of `fcstudy corpus families`): one-grasp ns per test in double,\n"
+    "filtered and exact, and the share of grasps each stage of the filtered policy\n"
+    "decided (static, semi-static, bounded, exact on fixed-width integers, exact\n"
+    "in GMP).";
 
 const char* const kFooter =
     "Files: --csv and --json hold one row a kernel and precision: kernel, precision,\n"
     "grasps, ns_per_test, ratio_to_ns_double, force_closure, fallbacks (the JSON adds\n"
-    "the run's grasps and seed).";
+    "the run's grasps and seed, and \"families\": the per-family rows). --stages-csv\n"
+    "holds one row a family: kernel, family, grasps, double_ns, filtered_ns,\n"
+    "filtered_over_double, exact_grasps, exact_ns, decided_<stage> for each stage.";
 
 // Every grasp is held four times (exact and three prepared forms): a bound
 // on --n that keeps a typo from asking for terabytes.
 constexpr std::size_t kMaxGrasps = 100000000;
 
 struct Options {
-  std::size_t n = 1000000, slow_n = 20000;
+  std::size_t n = 1000000, slow_n = 20000, family_n = 100000;
   std::uint64_t seed = 1;
-  std::string json_path, csv_path;
+  std::string json_path, csv_path, stages_csv_path;
 };
+
+std::vector<std::string> stage_names() {
+  std::vector<std::string> names;
+  for (int s = 0; s < kFilterStages; ++s) names.push_back(filter_stage_name(static_cast<FilterStage>(s)));
+  return names;
+}
+
+// ns-hom on one family's grasps: double and filtered on all of them (best of
+// three, inputs prepared), exact on as many as fit in about a second.
+StageRow family_row(const std::string& family, const std::vector<Grasp>& grasps,
+                    const std::vector<ConeGrasp<double>>& as_double,
+                    const std::vector<ConeGrasp<SemiStaticDouble>>& as_semi_static) {
+  const NsHomogeneousKernel kernel;
+  const std::size_t n = grasps.size();
+  StageRow row;
+  row.kernel = "ns-hom";
+  row.family = family;
+  row.grasps = n;
+  row.double_ns = time_row("ns-hom", "double", n, 3, [&] {
+                    std::size_t c = 0;
+                    for (std::size_t i = 0; i < n; ++i) c += kernel(as_double[i]);
+                    return c;
+                  }).ns_per_test;
+  FilterStats stats;
+  row.filtered_ns = time_row("ns-hom", "filtered", n, 3, [&] {
+                      stats = FilterStats{};
+                      std::size_t c = 0;
+                      for (std::size_t i = 0; i < n; ++i)
+                        c += Evaluate<precision::Filtered>::run_prepared(kernel, as_semi_static[i], grasps[i],
+                                                                          &stats) == Verdict::ForceClosure;
+                      return c;
+                    }).ns_per_test;
+  row.decided.assign(std::begin(stats.decided), std::end(stats.decided));
+  const BenchRow exact = time_row_within("ns-hom", "exact", n, 1.0, [&](std::size_t count) {
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < count; ++i) c += evaluate<precision::Exact>(kernel, grasps[i]) == Verdict::ForceClosure;
+    return c;
+  });
+  row.exact_ns = exact.ns_per_test;
+  row.exact_grasps = exact.grasps;
+  std::fprintf(stderr, "bench: ns-hom on %-10s double %.1f, filtered %.1f, exact %.1f ns/test\n", family.c_str(),
+               row.double_ns, row.filtered_ns, row.exact_ns);
+  return row;
+}
 
 int run_bench(const Options& o) {
   const std::size_t n = o.n;
@@ -129,8 +180,34 @@ int run_bench(const Options& o) {
   print_bench_table(rows, paper_ratio);
   std::printf("\n'paper': the method's time over NS's in the paper's Table I (average row).\n");
 
+  // ns-hom per family: the circle grasps above, then each corpus family.
+  std::vector<StageRow> stage_rows;
+  if (o.family_n > 0) {
+    const std::size_t circle = std::min(n, o.family_n);
+    stage_rows.push_back(family_row("circle", std::vector<Grasp>(grasps.begin(), grasps.begin() + circle),
+                                    std::vector<ConeGrasp<double>>(as_double.begin(), as_double.begin() + circle),
+                                    std::vector<ConeGrasp<SemiStaticDouble>>(as_semi_static.begin(),
+                                                                             as_semi_static.begin() + circle)));
+    for (const FamilyInfo& f : corpus_families()) {
+      std::vector<Grasp> fg(o.family_n);
+      std::vector<ConeGrasp<double>> fd(o.family_n);
+      std::vector<ConeGrasp<SemiStaticDouble>> fs(o.family_n);
+      for (std::size_t i = 0; i < o.family_n; ++i) {
+        fg[i] = corpus_grasp(FamilySpec{f.family, 0}, seed, i);
+        fd[i] = to_cone_grasp<double>(fg[i]);
+        fs[i] = to_cone_grasp<SemiStaticDouble>(fg[i]);
+      }
+      stage_rows.push_back(family_row(f.name, fg, fd, fs));
+    }
+    std::printf("\nns-hom per family (%zu grasps each, seed %llu; exact on the first 'exact' of them):\n"
+                "ns per test in each policy, and the share of grasps each filter stage decided\n\n",
+                o.family_n, static_cast<unsigned long long>(seed));
+    print_stage_table(stage_rows, stage_names());
+  }
+
   if (!o.csv_path.empty()) write_bench_csv(o.csv_path, rows);
-  if (!o.json_path.empty()) write_bench_json(o.json_path, rows, n, seed);
+  if (!o.stages_csv_path.empty()) write_stage_csv(o.stages_csv_path, stage_rows, stage_names());
+  if (!o.json_path.empty()) write_bench_json(o.json_path, rows, n, seed, stage_rows, stage_names());
   return kExitOk;
 }
 
@@ -144,9 +221,15 @@ void add_bench_command(CommandLine& cli) {
               "generic grasps every fast kernel is timed on (default " + std::to_string(o->n) + ")");
   add_integer(*app, "--slow-n", o->slow_n, 1, kMaxGrasps,
               "the first M of them, for the slow kernels (default " + std::to_string(o->slow_n) + "; at most N)", "M");
+  add_integer(*app, "--family-n", o->family_n, 0, kMaxGrasps,
+              "grasps of each corpus family in the per-family ns-hom table (default " +
+                  std::to_string(o->family_n) + "; 0: no such table)",
+              "K");
   add_seed(*app, o->seed, "seed of the grasps");
   add_path(*app, "--json", o->json_path, "FILE", "also write the rows as JSON to FILE (default: no JSON file)");
   add_path(*app, "--csv", o->csv_path, "FILE", "also write the rows as CSV to FILE (default: no CSV file)");
+  add_path(*app, "--stages-csv", o->stages_csv_path, "FILE",
+           "also write the per-family rows as CSV to FILE (default: no such file)");
   cli.on_run(app, [o] { return run_bench(*o); });
 }
 

@@ -79,8 +79,9 @@ void write_bench_csv(const std::string& path, const std::vector<BenchRow>& rows)
   write_text(path, f.str());
 }
 
-void write_bench_json(const std::string& path, const std::vector<BenchRow>& rows, std::size_t grasps,
-                      std::uint64_t seed) {
+namespace {
+
+Json bench_json(const std::vector<BenchRow>& rows, std::size_t grasps, std::uint64_t seed) {
   const double base = base_of(rows);
   Json out;
   out["grasps"] = grasps;
@@ -94,6 +95,72 @@ void write_bench_json(const std::string& path, const std::vector<BenchRow>& rows
                            {"ratio_to_ns_double", r.ns_per_test / base},
                            {"force_closure", r.force_closure},
                            {"fallbacks", r.fallbacks}});
+  return out;
+}
+
+double ratio(double a, double b) { return b > 0 ? a / b : 0; }
+
+}  // namespace
+
+void write_bench_json(const std::string& path, const std::vector<BenchRow>& rows, std::size_t grasps,
+                      std::uint64_t seed) {
+  write_text(path, json_text(bench_json(rows, grasps, seed)));
+}
+
+void print_stage_table(const std::vector<StageRow>& rows, const std::vector<std::string>& stage_names) {
+  std::printf("%-7s %-11s %8s %10s %12s %8s %12s", "kernel", "family", "grasps", "double ns", "filtered ns",
+              "x double", "exact ns");
+  for (const std::string& s : stage_names) std::printf(" %12s", s.c_str());
+  std::printf("\n");
+  for (const StageRow& r : rows) {
+    std::printf("%-7s %-11s %8zu %10.1f %12.1f %8.2f %12.1f", r.kernel.c_str(), r.family.c_str(), r.grasps,
+                r.double_ns, r.filtered_ns, ratio(r.filtered_ns, r.double_ns), r.exact_ns);
+    for (std::uint64_t d : r.decided)
+      std::printf(" %11.2f%%", 100.0 * ratio(static_cast<double>(d), static_cast<double>(r.grasps)));
+    std::printf("\n");
+  }
+}
+
+void write_stage_csv(const std::string& path, const std::vector<StageRow>& rows,
+                     const std::vector<std::string>& stage_names) {
+  std::ostringstream f;
+  std::vector<std::string> header = {"kernel",      "family",       "grasps",  "double_ns", "filtered_ns",
+                                     "filtered_over_double", "exact_grasps", "exact_ns"};
+  for (const std::string& s : stage_names) header.push_back("decided_" + s);
+  write_csv_row(f, header);
+  for (const StageRow& r : rows) {
+    std::vector<std::string> cells = {r.kernel,
+                                      r.family,
+                                      std::to_string(r.grasps),
+                                      text(r.double_ns),
+                                      text(r.filtered_ns),
+                                      text(ratio(r.filtered_ns, r.double_ns)),
+                                      std::to_string(r.exact_grasps),
+                                      text(r.exact_ns)};
+    for (std::uint64_t d : r.decided) cells.push_back(std::to_string(d));
+    write_csv_row(f, cells);
+  }
+  write_text(path, f.str());
+}
+
+void write_bench_json(const std::string& path, const std::vector<BenchRow>& rows, std::size_t grasps,
+                      std::uint64_t seed, const std::vector<StageRow>& stage_rows,
+                      const std::vector<std::string>& stage_names) {
+  Json out = bench_json(rows, grasps, seed);
+  out["families"] = Json::array();
+  for (const StageRow& r : stage_rows) {
+    Json decided = Json::object();
+    for (std::size_t k = 0; k < r.decided.size() && k < stage_names.size(); ++k) decided[stage_names[k]] = r.decided[k];
+    out["families"].push_back({{"kernel", r.kernel},
+                               {"family", r.family},
+                               {"grasps", r.grasps},
+                               {"double_ns", r.double_ns},
+                               {"filtered_ns", r.filtered_ns},
+                               {"filtered_over_double", ratio(r.filtered_ns, r.double_ns)},
+                               {"exact_grasps", r.exact_grasps},
+                               {"exact_ns", r.exact_ns},
+                               {"decided", decided}});
+  }
   write_text(path, json_text(out));
 }
 

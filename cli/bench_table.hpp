@@ -45,4 +45,25 @@ void write_bench_csv(const std::string& path, const std::vector<BenchRow>& rows)
 void write_bench_json(const std::string& path, const std::vector<BenchRow>& rows, std::size_t grasps,
                       std::uint64_t seed);
 
+// One family's line of the filter-stage table: one-grasp ns per test of a
+// kernel in each policy on the family's grasps (exact on the first
+// exact_grasps of them), and how many grasps each stage of the filtered
+// policy decided (kernels/evaluate.hpp, FilterStage order).
+struct StageRow {
+  std::string kernel, family;
+  std::size_t grasps = 0, exact_grasps = 0;
+  double double_ns = 0, filtered_ns = 0, exact_ns = 0;
+  std::vector<std::uint64_t> decided;  // one count a stage
+};
+// The table (shares in percent), the stage names heading its columns.
+void print_stage_table(const std::vector<StageRow>& rows, const std::vector<std::string>& stage_names);
+// Columns kernel, family, grasps, double_ns, filtered_ns, filtered_over_double,
+// exact_grasps, exact_ns, then one count a stage (named by the stage).
+void write_stage_csv(const std::string& path, const std::vector<StageRow>& rows,
+                     const std::vector<std::string>& stage_names);
+// write_bench_json, plus "families": the stage rows as objects.
+void write_bench_json(const std::string& path, const std::vector<BenchRow>& rows, std::size_t grasps,
+                      std::uint64_t seed, const std::vector<StageRow>& stage_rows,
+                      const std::vector<std::string>& stage_names);
+
 }  // namespace fc::cli

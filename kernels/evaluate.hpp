@@ -1,8 +1,9 @@
 // evaluate<Policy>(kernel, grasp): the one wrapper that turns a kernel, a
 // function object templated over the number type, into a verdict under a
 // precision policy (predicates/precision.hpp). This is where an uncertain
-// sign (fc::Uncertain) is caught: Interval answers Undecided, Filtered reruns
-// the exact instantiation on the exact input and counts the fallback.
+// sign (fc::Uncertain) is caught: Interval answers Undecided, Filtered tries
+// its stages in turn (FilterStage: static, semi-static, bounded, then the
+// exact instantiation on the exact input) and counts which one decided.
 #pragma once
 
 #include <CGAL/FPU.h>
@@ -10,11 +11,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <type_traits>
 
 #include "corpus/grasp.hpp"
 #include "kernels/cone_grasp.hpp"
+#include "kernels/fixed_width_grasp.hpp"
 #include "kernels/integer_cone_grasp.hpp"
+#include "kernels/static_filter_grasp.hpp"
 #include "predicates/precision.hpp"
 
 namespace fc {
@@ -28,11 +32,34 @@ inline char verdict_char(Verdict v) {
   return v == Verdict::ForceClosure ? '1' : v == Verdict::NotForceClosure ? '0' : '?';
 }
 
-// How often the filtered policy had to fall back to exact arithmetic.
+// The stages of the filtered policy, in the order they are tried; the first
+// that certifies every sign of the kernel decides the grasp.
+enum class FilterStage : std::uint8_t {
+  Static,      // double arithmetic against constant bounds (static_filter kernels)
+  SemiStatic,  // SemiStaticDouble (division-free kernels)
+  Bounded,     // BoundedDouble
+  ExactFixed,  // exact, fixed-width integers on the stack (exact_on_integers kernels)
+  ExactGmp,    // exact, GMP
+};
+constexpr int kFilterStages = 5;
+inline const char* filter_stage_name(FilterStage s) {
+  static const char* const names[kFilterStages] = {"static", "semi-static", "bounded", "exact-fixed", "exact-gmp"};
+  return names[static_cast<int>(s)];
+}
+
+// How often the filtered policy had to fall back to exact arithmetic, and
+// which stage decided each evaluation (decided[stage]; the exact policy
+// counts its two exact stages there too).
 struct FilterStats {
   std::uint64_t evaluations = 0;
-  std::uint64_t fallbacks = 0;
+  std::uint64_t fallbacks = 0;  // decided by an exact stage
+  std::uint64_t decided[kFilterStages] = {};
+  std::uint64_t decided_by(FilterStage s) const { return decided[static_cast<int>(s)]; }
+  void count(FilterStage s) { ++decided[static_cast<int>(s)]; }
 };
+inline void count_stage(FilterStats* stats, FilterStage s) {
+  if (stats) stats->count(s);
+}
 
 
 // A kernel that declares `static constexpr bool exact_on_integers = true`
@@ -44,11 +71,19 @@ template <class Kernel>
 struct is_exact_on_integers<Kernel, std::void_t<decltype(Kernel::exact_on_integers)>>
     : std::bool_constant<Kernel::exact_on_integers> {};
 
+// Integers that fit a fixed width (kernels/fixed_width_grasp.hpp) are
+// decided on the stack; GMP decides the rest.
 template <class Kernel>
-bool exact_force_closure(const Kernel& kernel, const Grasp& g) {
+bool exact_force_closure(const Kernel& kernel, const Grasp& g, FilterStats* stats = nullptr) {
   if constexpr (is_exact_on_integers<Kernel>::value) {
+    if (const std::optional<bool> fixed = fixed_width_force_closure(kernel, g)) {
+      count_stage(stats, FilterStage::ExactFixed);
+      return *fixed;
+    }
+    count_stage(stats, FilterStage::ExactGmp);
     return kernel(to_integer_cone_grasp(g));
   } else {
+    count_stage(stats, FilterStage::ExactGmp);
     return kernel(to_cone_grasp<Rational>(g));
   }
 }
@@ -64,8 +99,9 @@ struct Evaluate {
 template <>
 struct Evaluate<precision::Exact> {
   template <class Kernel>
-  static Verdict run(const Kernel& kernel, const Grasp& g, FilterStats* = nullptr) {
-    return verdict(exact_force_closure(kernel, g));
+  static Verdict run(const Kernel& kernel, const Grasp& g, FilterStats* stats = nullptr) {
+    if (stats) ++stats->evaluations;
+    return verdict(exact_force_closure(kernel, g, stats));
   }
 };
 
@@ -90,6 +126,16 @@ struct is_division_free : std::false_type {};
 template <class Kernel>
 struct is_division_free<Kernel, std::void_t<decltype(Kernel::division_free)>>
     : std::bool_constant<Kernel::division_free> {};
+
+// A kernel that declares `static constexpr bool static_filter = true` takes
+// only the signs predicates/static_filter_double.hpp bounds (NS-hom: torques
+// and orientations of dual points), so its first filter stage is the static
+// one.
+template <class Kernel, class = void>
+struct has_static_filter : std::false_type {};
+template <class Kernel>
+struct has_static_filter<Kernel, std::void_t<decltype(Kernel::static_filter)>>
+    : std::bool_constant<Kernel::static_filter> {};
 
 // SemiStaticDouble's bound holds only for inputs of moderate magnitude.
 inline bool semi_static_range_ok(const ConeGrasp<SemiStaticDouble>& g) {
@@ -159,27 +205,54 @@ struct Evaluate<precision::Filtered> {
   static Verdict run_prepared(const Kernel& kernel, const ConeGrasp<filter_number<Kernel>>& fast, const Grasp& g,
                               FilterStats* stats = nullptr) {
     if (stats) ++stats->evaluations;
-    bool usable = true;
-    if constexpr (is_division_free<Kernel>::value) {
-      usable = semi_static_range_ok(fast);
-      if (!usable) {
-        ConeGrasp<SemiStaticDouble> unit = fast;
-        if (rescale_to_unit_size(unit) && semi_static_range_ok(unit)) {
-          try {
-            return verdict(kernel(unit));
-          } catch (const Uncertain&) {  // decided by the exact stage below
-          }
+    if constexpr (has_static_filter<Kernel>::value) {
+      ConeGrasp<StaticFilterDouble> unit;
+      if (to_static_filter_grasp(fast, unit)) {
+        try {
+          const bool fc = kernel(unit);
+          count_stage(stats, FilterStage::Static);
+          return verdict(fc);
+        } catch (const Uncertain&) {  // the semi-static stage tries next
         }
       }
     }
-    if (usable) {
+    if constexpr (is_division_free<Kernel>::value) {
+      if (const std::optional<bool> fc = semi_static_stage(kernel, fast)) {
+        count_stage(stats, FilterStage::SemiStatic);
+        return verdict(*fc);
+      }
+      // BoundedDouble bounds each operation by its computed result, not by
+      // the magnitudes: it certifies some signs the semi-static bound does not.
       try {
-        return verdict(kernel(fast));
+        const bool fc = kernel(to_cone_grasp<BoundedDouble>(g));
+        count_stage(stats, FilterStage::Bounded);
+        return verdict(fc);
+      } catch (const Uncertain&) {
+      }
+    } else {
+      try {
+        const bool fc = kernel(fast);
+        count_stage(stats, FilterStage::Bounded);
+        return verdict(fc);
       } catch (const Uncertain&) {
       }
     }
     if (stats) ++stats->fallbacks;
-    return verdict(exact_force_closure(kernel, g));
+    return verdict(exact_force_closure(kernel, g, stats));
+  }
+
+ private:
+  // The semi-static stage, on unit-size numbers where the input is beyond
+  // SemiStaticDouble's safe range; nothing if a sign stays uncertain.
+  template <class Kernel>
+  static std::optional<bool> semi_static_stage(const Kernel& kernel, const ConeGrasp<SemiStaticDouble>& fast) {
+    try {
+      if (semi_static_range_ok(fast)) return kernel(fast);
+      ConeGrasp<SemiStaticDouble> unit = fast;
+      if (rescale_to_unit_size(unit) && semi_static_range_ok(unit)) return kernel(unit);
+    } catch (const Uncertain&) {
+    }
+    return std::nullopt;
   }
 };
 

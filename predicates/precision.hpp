@@ -5,10 +5,14 @@
 //   Interval    CGAL::Interval_nt; an uncertain sign makes the verdict
 //               Undecided. One rounding-mode guard per evaluation.
 //   Exact       GMP rationals; always right.
-//   Filtered    BoundedDouble first (certified midpoint-radius arithmetic in
-//               round-to-nearest); on an uncertain sign the exact
-//               instantiation reruns on the exact input. Right, and fast
-//               where the input is not degenerate. Fallbacks are counted.
+//   Filtered    stages, each certified, the next tried on an uncertain sign:
+//               the static filter (static_filter_double.hpp, NS-hom), the
+//               semi-static bound (division-free kernels), BoundedDouble
+//               (certified midpoint-radius arithmetic in round-to-nearest),
+//               then the exact instantiation on the exact input (fixed-width
+//               integers where they fit, GMP otherwise). Right, and fast
+//               where the input is not degenerate. kernels/evaluate.hpp
+//               counts which stage decided.
 //   Mpfr<Bits>  MPFR at exactly Bits bits (0: the thread's run-time setting).
 //
 // kernels/evaluate.hpp turns a kernel and a policy into a verdict.

@@ -24,6 +24,7 @@
 
 #include "predicates/orient.hpp"
 #include "predicates/projective_relations.hpp"
+#include "predicates/static_filter_double.hpp"  // its overloads of the relations
 
 namespace fc {
 

@@ -13,6 +13,7 @@
 #include "kernels/ns/dual_plane.hpp"
 #include "kernels/ns/four_point_hull.hpp"
 #include "kernels/ns/segment_meets_hull.hpp"
+#include "predicates/static_filter_double.hpp"
 
 namespace fc {
 
@@ -107,6 +108,9 @@ struct NsKernel {
 };
 struct NsHomogeneousKernel {
   static constexpr bool division_free = true;  // every sign is a polynomial's
+  // Its generic path takes only torque and orientation signs, the ones
+  // predicates/static_filter_double.hpp bounds.
+  static constexpr bool static_filter = true;
   // Every predicate is homogeneous in each dual point and survives the map
   // diag(1, 1, L); the interior point s1 + s2 may move within ri(s), which
   // Algorithm 2 allows: the verdict is the same on integer-scaled input.
