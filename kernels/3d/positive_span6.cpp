@@ -127,7 +127,18 @@ bool feasible(const std::vector<IntegerWrench>& z, Convert convert) {
   for (int k = 0; k < 6; ++k) lp.set_b(k, convert(rhs[k]));
   // A zero objective: only feasibility is asked. (A zero row k, every
   // w_kj = 0, is the constraint 0 = 0, which the solver accepts.)
-  return !CGAL::solve_nonnegative_linear_program(lp, ET()).is_infeasible();
+  //
+  // Pricing is exact partial Dantzig, never the default. With double input
+  // the default is the *filtered* partial Dantzig strategy, and CGAL 5.5
+  // answered "infeasible" with it on a feasible degenerate program (a fuzz
+  // finding: corpus/regression/hull_exact3d_pricing.grasps3, whose verdict
+  // an independent rational simplex and an explicit positive combination
+  // confirm); exact Dantzig, Bland and Gmpz input all solve it. Pricing only
+  // picks the entering column, so the exact strategy costs a little speed
+  // and no correctness.
+  CGAL::Quadratic_program_options options;
+  options.set_pricing_strategy(CGAL::QP_PARTIAL_DANTZIG);
+  return !CGAL::solve_nonnegative_linear_program(lp, ET(), options).is_infeasible();
 }
 
 bool fits_double(const std::vector<IntegerWrench>& z) {
