@@ -1,7 +1,7 @@
 // fcstudy fuzz: differential campaigns of one build against the exact
-// reference (fuzz/campaign.hpp), the merge of their shards, and the report
-// over every kernel x precision x family.
-//   fcstudy fuzz --kernel K --precision P --family F[,F...] [--n N] [--seed S] [--threads T]
+// reference (fuzz/campaign.hpp), planar or spatial (--dim 3), the merge of
+// their shards, and the report over every kernel x precision x family.
+//   fcstudy fuzz [--dim 2|3] --kernel K --precision P --family F[,F...] [--n N] [--seed S] [--threads T]
 //                [--shard i/n] [--checkpoint FILE] [-o DIR] [...]
 //   fcstudy fuzz merge -o DIR SHARD_DIR...
 //   fcstudy fuzz report [...]
@@ -12,10 +12,12 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/fuzz_options.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "fuzz/campaign.hpp"
 #include "fuzz/campaign_merge.hpp"
+#include "kernels/3d/registry3.hpp"
 
 namespace fc::cli {
 
@@ -27,7 +29,11 @@ const char* const kDescription =
     "and through the exact reference; the disagreements are counted per family,\n"
     "saved as they are found with their exact verdict, and each is shrunk to a\n"
     "simpler grasp that still disagrees where one exists. `fcstudy fuzz merge`\n"
-    "joins the shards of a campaign; `fcstudy fuzz report` runs every build.";
+    "joins the shards of a campaign; `fcstudy fuzz report` runs every build.\n"
+    "--dim 3 makes it a spatial campaign: the 3D families (fcstudy corpus\n"
+    "families3, e.g. tangent/circular, near:40), any 3D kernel x precision\n"
+    "(fcstudy kernels) against hull-exact 3D, whose own `?` answers are counted\n"
+    "(ref?) and never compared; the findings are .grasps3 lines.";
 
 const char* const kFooter =
     "Stopping a campaign at any moment loses nothing: run the same command again\n"
@@ -45,11 +51,13 @@ const char* const kMergeDescription =
 
 struct CampaignArgs {
   CampaignConfig config;
+  std::string families;  // as given: read once the dimension is known
   std::string dir, checkpoint;
   bool expect_none = false, no_shrink = false;
   double epsilon = 0;                      // 0: not given (a given one is > 0)
   const CLI::Option* kernel = nullptr;     // given or not
   const CLI::Option* precision = nullptr;  // given or not
+  const CLI::Option* facets = nullptr;     // given or not
 };
 
 struct MergeArgs {
@@ -61,14 +69,24 @@ std::string default_dir(const CampaignConfig& c) {
   std::string p = c.precision.name();
   for (char& ch : p)
     if (ch == ':') ch = '-';
-  return "fuzz-" + c.kernel + "-" + p;
+  return (c.dimension == Dimension::Spatial ? "fuzz3d-" : "fuzz-") + c.kernel + "-" + p;
 }
 
 int campaign(CampaignArgs& a) {
   const char* me = "fcstudy fuzz";
   CampaignConfig& c = a.config;
-  if (a.kernel->count() == 0 || a.precision->count() == 0 || c.families.empty()) {
+  if (a.kernel->count() == 0 || a.precision->count() == 0 || a.families.empty()) {
     std::fprintf(stderr, "%s: --kernel, --precision and --family are required (see --help)\n", me);
+    return kExitBadInput;
+  }
+  if (a.facets->count() > 0 && c.dimension != Dimension::Spatial) {
+    std::fprintf(stderr, "%s: --facets is for spatial campaigns (--dim 3)\n", me);
+    return kExitBadInput;
+  }
+  const CampaignDimension& dim = campaign_dimension(c.dimension);
+  std::string why;
+  if (!resolve_fuzz_names(dim, a.families, c.families, {c.kernel, c.reference}, why)) {
+    std::fprintf(stderr, "%s: %s\n", me, why.c_str());
     return kExitBadInput;
   }
   if (a.no_shrink) c.shrink_budget = 0;
@@ -76,20 +94,20 @@ int campaign(CampaignArgs& a) {
   std::string& dir = a.dir;
   const bool expect_none = a.expect_none;
   try {  // the registry's refusals are usage errors, found before any file is written
-    Classifier(c.kernel, c.precision, c.options);
-    Classifier(c.reference, PrecisionChoice{PrecisionChoice::Kind::Exact});
+    dim.check_build(c.kernel, c.precision, c.options);
+    dim.check_build(c.reference, PrecisionChoice{PrecisionChoice::Kind::Exact}, c.options);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "%s: %s\n", me, e.what());
     return kExitBadInput;
   }
   if (dir.empty()) dir = default_dir(c);
-  const CampaignFiles files = CampaignFiles::in(dir, a.checkpoint);
+  const CampaignFiles files = CampaignFiles::in(dir, a.checkpoint, c.dimension);
 
   std::unique_ptr<Progress> bar;
   std::string bar_family;
   auto progress = [&](const CampaignProgress& p) {
-    if (!bar || bar_family != p.family.name()) {
-      bar_family = p.family.name();
+    if (!bar || bar_family != p.family) {
+      bar_family = p.family;
       bar = std::make_unique<Progress>("fuzz " + c.kernel + " " + c.precision.name() + " " + bar_family, p.total);
     }
     bar->update(p.done);
@@ -142,10 +160,15 @@ void add_fuzz_command(CommandLine& cli) {
                                    kDescription, kFooter);
   auto a = std::make_shared<CampaignArgs>();
   CampaignConfig& c = a->config;
-  a->kernel = add_kernel(*fuzz, "--kernel", c.kernel, "the kernel under test (required; see `fcstudy kernels`)");
+  add_dimension(*fuzz, c.dimension);
+  a->kernel = add_fuzz_kernel(*fuzz, "--kernel", c.kernel,
+                              "the kernel under test (required; see `fcstudy kernels`,\n"
+                              "the 3D kernels with --dim 3)");
   a->precision = add_precision(*fuzz, "--precision", c.precision,
                                "its precision: double | interval | exact | filtered | mpfr:BITS (required)");
-  add_family_list(*fuzz, "--family", c.families, "families, comma-separated, `all` for every one (required)");
+  add_fuzz_families(*fuzz, "--family", a->families,
+                    "families, comma-separated, `all` for every one (required;\n"
+                    "with --dim 3 the 3D ones, e.g. tangent/circular,scaled)");
   add_integer(*fuzz, "--n", c.n, 1, std::uint64_t(1) << 40,
               "grasps a family, over all shards, 1 to 2^40 (default " + std::to_string(c.n) + ")");
   add_seed(*fuzz, c.seed, "corpus seed");
@@ -164,9 +187,16 @@ void add_fuzz_command(CommandLine& cli) {
   add_path(*fuzz, "--checkpoint", a->checkpoint, "FILE", "where the state goes (default DIR/checkpoint)");
   add_path(*fuzz, "-o,--output", a->dir, "DIR",
            "the campaign directory (default fuzz-KERNEL-PRECISION):\n"
-           "checkpoint, disagreements.grasps, shrunk.grasps,\nsummary.json, summary.txt");
-  add_kernel(*fuzz, "--reference", c.reference,
-             "the exact kernel to trust (default " + c.reference + "; ns-hom is faster)");
+           "checkpoint, disagreements.grasps, shrunk.grasps (.grasps3\n"
+           "with --dim 3), summary.json, summary.txt");
+  add_fuzz_kernel(*fuzz, "--reference", c.reference,
+                  "the exact kernel to trust (default " + c.reference + "; ns-hom is faster)");
+  a->facets = add_integer(*fuzz, "--facets", c.options.facets, kMinPyramidFacets, kMaxPyramidFacets,
+                          "--dim 3, the 6D peers: edges of a circular cone's inscribed\n"
+                          "pyramid, " + std::to_string(kMinPyramidFacets) + " to " +
+                              std::to_string(kMaxPyramidFacets) + " (default " +
+                              std::to_string(c.options.facets) + ")",
+                          "K");
   CLI::Option* budget = add_integer(*fuzz, "--shrink-budget", c.shrink_budget, 0, 1000000,
                                     "kernel+reference evaluations spent shrinking one disagreement,\n"
                                     "0 to 1000000 (default " +

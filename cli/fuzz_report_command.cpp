@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/fuzz_options.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "fuzz/fuzz_report.hpp"
+#include "kernels/3d/registry3.hpp"
 
 namespace fc::cli {
 
@@ -21,17 +23,31 @@ const char* const kDescription =
     "the exact reference (hull-exact), per family. For the filtered builds it\n"
     "adds the share of grasps that fell back to exact arithmetic and, for the\n"
     "templated kernels, the cost of the filtered build over the double build on\n"
-    "that family (prepared inputs, one thread).";
+    "that family (prepared inputs, one thread). --dim 3 does the same for the 3D\n"
+    "kernels and families against hull-exact 3D (its own `?` answers are counted\n"
+    "and compared with nothing).";
 
 const char* const kFooter = "The Markdown report goes to stdout.";
 
 struct Options {
   FuzzReportConfig config;
+  std::string families;  // as given: read once the dimension is known
   std::string dir;
+  const CLI::Option* facets = nullptr;
 };
 
 int run_report(Options& o) {
   const char* me = "fcstudy fuzz report";
+  if (o.facets->count() > 0 && o.config.dimension != Dimension::Spatial) {
+    std::fprintf(stderr, "%s: --facets is for spatial reports (--dim 3)\n", me);
+    return kExitBadInput;
+  }
+  std::string why;
+  if (!resolve_fuzz_names(campaign_dimension(o.config.dimension), o.families, o.config.families, o.config.kernels,
+                          why)) {
+    std::fprintf(stderr, "%s: %s\n", me, why.c_str());
+    return kExitBadInput;
+  }
   std::unique_ptr<Progress> bar;
   FuzzReport r;
   try {
@@ -63,8 +79,10 @@ void add_fuzz_report_command(CommandLine& cli, CLI::App& fuzz) {
                                   kDescription, kFooter);
   auto o = std::make_shared<Options>();
   FuzzReportConfig& c = o->config;
-  add_kernel_list(*app, "--kernels", c.kernels,
-                  "kernels to run, comma-separated (default: every kernel but hull-exact;\nsee `fcstudy kernels`)");
+  add_dimension(*app, c.dimension);
+  add_fuzz_kernel_list(*app, "--kernels", c.kernels,
+                       "kernels to run, comma-separated (default: every kernel of the\n"
+                       "dimension but hull-exact; see `fcstudy kernels`)");
   add_value(
       *app, "--precisions", "LIST",
       "precisions to run each in, comma-separated, among double, interval,\nfiltered, exact (default: those four)",
@@ -81,7 +99,12 @@ void add_fuzz_report_command(CommandLine& cli, CLI::App& fuzz) {
         o->config.precisions = kinds;
         return std::string();
       });
-  add_family_list(*app, "--family", c.families, "families, comma-separated, `all` for every one (default all)");
+  add_fuzz_families(*app, "--family", o->families,
+                    "families, comma-separated, `all` for every one (default all;\nthe 3D ones with --dim 3)");
+  o->facets = add_integer(*app, "--facets", c.options.facets, kMinPyramidFacets, kMaxPyramidFacets,
+                          "--dim 3, the 6D peers: edges of a circular cone's inscribed pyramid\n(default " +
+                              std::to_string(c.options.facets) + ")",
+                          "K");
   add_integer(*app, "--n", c.n, 1, 10000000, "grasps a family, 1 to 10000000 (default " + std::to_string(c.n) + ")");
   add_seed(*app, c.seed, "corpus seed");
   add_threads(*app, c.threads);

@@ -2,16 +2,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "fuzz/campaign_dimension.hpp"
 #include "fuzz/findings_file.hpp"
-#include "fuzz/shrink.hpp"
-#include "kernels/error_cause.hpp"
 #include "support/durable_file.hpp"
 #include "support/json_text.hpp"
 #include "support/output_dir.hpp"
@@ -33,55 +34,14 @@ bool exists(const std::string& path) {
   return std::filesystem::exists(path, ec);
 }
 
-struct Outcome {
-  Verdict got = Verdict::Undecided;
-  bool exact = false;
-  FilterStats filter;
-  std::optional<Grasp> grasp;       // kept for disagreements only
-  std::optional<ShrinkResult> shrunk;
-  Verdict shrunk_got = Verdict::Undecided;
-  bool input_rounding = false;  // double builds: the rounded input's exact verdict already differs
-};
-
-Outcome test_one(const CampaignConfig& c, const FamilySpec& family, std::uint64_t index) {
-  Outcome o;
-  Grasp g = corpus_grasp(family, c.seed, index);
-  Classifier build(c.kernel, c.precision, c.options);
-  Classifier reference(c.reference, kExact);
-  o.got = build.classify(g);
-  o.exact = reference.classify(g) == Verdict::ForceClosure;
-  o.filter = build.stats().filter;
-  if (!disagrees(o.got, o.exact)) return o;
-  g.expected = o.exact;
-  if (c.precision.kind == PrecisionChoice::Kind::Double) {
-    try {
-      o.input_rounding = error_cause(g, o.exact) == ErrorCause::InputRounding;
-    } catch (const std::domain_error&) {  // a number beyond double's range: rounding it is the error
-      o.input_rounding = true;
-    }
-  }
-  if (c.shrink_budget > 0) {
-    auto still = [&](const Grasp& candidate) {
-      return disagrees(build.classify(candidate), reference.classify(candidate) == Verdict::ForceClosure);
-    };
-    ShrinkResult r = shrink_grasp(g, still, c.shrink_budget);
-    if (r.simplified) {
-      r.grasp.expected = reference.classify(r.grasp) == Verdict::ForceClosure;
-      o.shrunk_got = build.classify(r.grasp);
-      o.shrunk = std::move(r);
-    }
-  }
-  o.grasp = std::move(g);
-  return o;
-}
-
 // Drops the findings past the checkpoint (found again on resume); the rest
 // must be exactly the ones it counts.
 void reconcile_findings(const CampaignState& s, const CampaignFiles& files) {
+  const CampaignDimension& dim = campaign_dimension(s.config.dimension);
   for (const bool disagreements : {true, false}) {
     const std::string& path = disagreements ? files.disagreements : files.shrunk;
     std::vector<FindingLine> counted;
-    for (FindingLine& f : read_findings(path)) {
+    for (FindingLine& f : read_findings(path, [&](std::string_view l) { return dim.is_grasp_line(l); })) {
       const std::size_t slot = family_slot(s.config, f.tag.family);
       if (slot < s.families.size() && f.tag.index < s.families[slot].cursor) counted.push_back(std::move(f));
     }
@@ -124,6 +84,7 @@ Json tally_json(const FamilyTally& t, Json fields = Json::object()) {
   fields["missed_force_closure"] = t.missed_force_closure;
   fields["undecided"] = t.undecided;
   fields["input_rounding"] = t.input_rounding;
+  fields["reference_undecided"] = t.reference_undecided;
   fields["exact_force_closure"] = t.exact_force_closure;
   fields["filter_evaluations"] = t.filter.evaluations;
   fields["filter_fallbacks"] = t.filter.fallbacks;
@@ -134,13 +95,14 @@ Json tally_json(const FamilyTally& t, Json fields = Json::object()) {
 
 }  // namespace
 
-CampaignFiles CampaignFiles::in(const std::string& dir, const std::string& checkpoint) {
+CampaignFiles CampaignFiles::in(const std::string& dir, const std::string& checkpoint, Dimension dimension) {
   const std::filesystem::path d(dir);
+  const std::string extension = campaign_dimension(dimension).grasps_extension();
   CampaignFiles f;
   f.dir = dir;
   f.checkpoint = checkpoint.empty() ? (d / "checkpoint").string() : checkpoint;
-  f.disagreements = (d / "disagreements.grasps").string();
-  f.shrunk = (d / "shrunk.grasps").string();
+  f.disagreements = (d / ("disagreements" + extension)).string();
+  f.shrunk = (d / ("shrunk" + extension)).string();
   return f;
 }
 
@@ -154,7 +116,7 @@ CampaignState load_checkpoint(const std::string& path) {
 
 std::size_t family_slot(const CampaignConfig& c, const std::string& family) {
   for (std::size_t i = 0; i < c.families.size(); ++i)
-    if (c.families[i].name() == family) return i;
+    if (c.families[i] == family) return i;
   return c.families.size();
 }
 
@@ -168,7 +130,7 @@ void write_finding_file(const CampaignState& s, bool disagreements, const std::v
     if (per_family[i] != want)
       throw std::runtime_error(source + ": " + std::to_string(per_family[i]) + " findings of family " +
                                (i == s.families.size() ? std::string("(not in the campaign)")
-                                                       : s.config.families[i].name()) +
+                                                       : s.config.families[i]) +
                                " where the checkpoint counts " + std::to_string(want));
   }
   std::string text = findings_header(s.config, disagreements ? "disagreements" : "shrunk disagreements");
@@ -177,7 +139,8 @@ void write_finding_file(const CampaignState& s, bool disagreements, const std::v
 }
 
 std::string findings_header(const CampaignConfig& c, const char* what) {
-  return "# fcstudy fuzz " + std::string(what) + ": kernel " + c.kernel + ", precision " + c.precision.name() +
+  const std::string spatial = c.dimension == Dimension::Spatial ? "spatial " : "";
+  return "# fcstudy fuzz " + spatial + std::string(what) + ": kernel " + c.kernel + ", precision " + c.precision.name() +
          ", against " + c.reference + " (exact); seed " + std::to_string(c.seed) + ", n " + std::to_string(c.n) +
          " per family; the last token is the exact verdict\n";
 }
@@ -185,9 +148,11 @@ std::string findings_header(const CampaignConfig& c, const char* what) {
 CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& files,
                          const std::function<void(const CampaignProgress&)>& progress) {
   // Refuse a bad kernel, precision or reference before touching any file.
-  Classifier(config.kernel, config.precision, config.options);
-  Classifier(config.reference, kExact);
+  const CampaignDimension& dim = campaign_dimension(config.dimension);
+  dim.check_build(config.kernel, config.precision, config.options);
+  dim.check_build(config.reference, kExact, config.options);
   if (config.families.empty()) throw std::invalid_argument("a campaign needs at least one family");
+  const std::unique_ptr<CampaignBuilds> builds = dim.builds(config);
 
   const OutputDir campaign_dir(files.dir);  // made now: a directory that cannot be is an error before any work
   CampaignRun run;
@@ -208,30 +173,29 @@ CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& file
   };
 
   for (std::size_t slot = 0; slot < config.families.size(); ++slot) {
-    const FamilySpec& family = config.families[slot];
+    const std::string& family = config.families[slot];
     FamilyTally& t = s.families[slot];
     while (t.cursor < hi) {
       const std::uint64_t first = t.cursor, count = std::min(kBatch, hi - t.cursor);
-      std::vector<Outcome> outcomes(count);
+      std::vector<GraspOutcome> outcomes(count);
       parallel_sum(count, threads, [&](std::size_t i) -> std::uint64_t {
-        outcomes[i] = test_one(config, family, first + i);
+        outcomes[i] = builds->test(slot, first + i);
         return 0;
       });
       std::string found, shrunk;
       FamilyTally batch;
       for (std::uint64_t i = 0; i < count; ++i) {
-        const Outcome& o = outcomes[i];
-        if (!batch.count(o.got, o.exact, o.filter)) continue;  // o.grasp is kept exactly for these
+        const GraspOutcome& o = outcomes[i];
+        if (!batch.count(o.got, o.exact, o.filter)) continue;  // o.line is set exactly for these
         batch.input_rounding += o.input_rounding;
         const char* cause = config.precision.kind != PrecisionChoice::Kind::Double ? ""
                             : o.input_rounding                                    ? "cause=input-rounding"
                                                                                   : "cause=arithmetic";
-        found += format_finding(*o.grasp, {"found", family.name(), first + i, o.got, cause});
-        if (o.shrunk) {
+        found += format_finding(o.line, {"found", family, first + i, o.got, cause});
+        if (!o.shrunk_line.empty()) {
           ++batch.shrunk;
-          const std::string sizes = "bits=" + std::to_string(grasp_size_bits(*o.grasp)) + "->" +
-                                    std::to_string(grasp_size_bits(o.shrunk->grasp));
-          shrunk += format_finding(o.shrunk->grasp, {"shrunk", family.name(), first + i, o.shrunk_got, sizes});
+          const std::string sizes = "bits=" + std::to_string(o.bits) + "->" + std::to_string(o.shrunk_bits);
+          shrunk += format_finding(o.shrunk_line, {"shrunk", family, first + i, o.shrunk_got, sizes});
         }
       }
       if (!found.empty()) append_durably(files.disagreements, found);
@@ -252,7 +216,8 @@ CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& file
 void write_summary_json(std::ostream& out, const CampaignState& s) {
   const CampaignConfig& c = s.config;
   const auto [lo, hi] = shard_range(c.n, c.shard);
-  Json campaign = {{"kernel", c.kernel},
+  Json campaign = {{"dimension", dimension_number(c.dimension)},
+                   {"kernel", c.kernel},
                    {"precision", c.precision.name()},
                    {"reference", c.reference},
                    {"seed", c.seed},
@@ -260,9 +225,10 @@ void write_summary_json(std::ostream& out, const CampaignState& s) {
                    {"shard", c.shard.name()},
                    {"indices", {lo, hi}},
                    {"complete", s.complete()}};
+  if (c.dimension == Dimension::Spatial) campaign["facets"] = c.options.facets;
   Json families = Json::array();
   for (std::size_t i = 0; i < s.families.size(); ++i)
-    families.push_back(tally_json(s.families[i], {{"family", c.families[i].name()}}));
+    families.push_back(tally_json(s.families[i], {{"family", c.families[i]}}));
   out << json_text({{"campaign", std::move(campaign)},
                     {"families", std::move(families)},
                     {"total", tally_json(s.total())},
@@ -271,32 +237,41 @@ void write_summary_json(std::ostream& out, const CampaignState& s) {
 
 void write_summary_text(std::ostream& out, const CampaignState& s) {
   const CampaignConfig& c = s.config;
-  out << "fuzz campaign: " << c.kernel << " " << c.precision.name() << " against " << c.reference
-      << " (exact), seed " << c.seed << ", " << c.n << " grasps per family, shard " << c.shard.name()
-      << (s.complete() ? "" : " (incomplete)") << "\n\n";
-  char line[256];
-  std::snprintf(line, sizeof line, "%-11s %9s %9s %9s %7s %7s %9s %8s %9s %7s\n", "family", "tested", "disagree",
-                "rate", "false1", "false0", "undecided", "rounding", "fallback", "shrunk");
+  const bool spatial = c.dimension == Dimension::Spatial;
+  out << "fuzz campaign" << (spatial ? " (spatial)" : "") << ": " << c.kernel << " " << c.precision.name()
+      << " against " << c.reference << " (exact), seed " << c.seed << ", " << c.n
+      << " grasps per family, shard " << c.shard.name() << (s.complete() ? "" : " (incomplete)") << "\n\n";
+  int width = 11;  // the family column: spatial names ("axis-in-plane/polyhedral") are longer
+  for (const std::string& f : c.families) width = std::max(width, static_cast<int>(f.size()));
+  char line[320];
+  std::snprintf(line, sizeof line, "%-*s %9s %9s %9s %7s %7s %9s %8s %9s %7s%s\n", width, "family", "tested",
+                "disagree", "rate", "false1", "false0", "undecided", "rounding", "fallback", "shrunk",
+                spatial ? "    ref?" : "");
   out << line;
   auto row = [&](const std::string& name, const FamilyTally& t) {
     const double r = t.tested ? 100.0 * static_cast<double>(t.disagreements) / static_cast<double>(t.tested) : 0;
     const double fb = t.filter.evaluations ? 100.0 * static_cast<double>(t.filter.fallbacks) /
                                                  static_cast<double>(t.filter.evaluations)
                                            : 0;
-    std::snprintf(line, sizeof line, "%-11s %9llu %9llu %8.3f%% %7llu %7llu %9llu %8llu %8.2f%% %7llu\n", name.c_str(),
-                  static_cast<unsigned long long>(t.tested), static_cast<unsigned long long>(t.disagreements), r,
+    char ref[32] = "";
+    if (spatial) std::snprintf(ref, sizeof ref, " %7llu", static_cast<unsigned long long>(t.reference_undecided));
+    std::snprintf(line, sizeof line, "%-*s %9llu %9llu %8.3f%% %7llu %7llu %9llu %8llu %8.2f%% %7llu%s\n", width,
+                  name.c_str(), static_cast<unsigned long long>(t.tested),
+                  static_cast<unsigned long long>(t.disagreements), r,
                   static_cast<unsigned long long>(t.false_force_closure),
                   static_cast<unsigned long long>(t.missed_force_closure),
                   static_cast<unsigned long long>(t.undecided), static_cast<unsigned long long>(t.input_rounding), fb,
-                  static_cast<unsigned long long>(t.shrunk));
+                  static_cast<unsigned long long>(t.shrunk), ref);
     out << line;
   };
-  for (std::size_t i = 0; i < s.families.size(); ++i) row(c.families[i].name(), s.families[i]);
+  for (std::size_t i = 0; i < s.families.size(); ++i) row(c.families[i], s.families[i]);
   row("total", s.total());
   out << "\nfalse1 = said force closure, exact says not; false0 = the reverse; rounding = (double\n"
          "builds) disagreements already in the exact verdict of the input rounded to doubles, the rest\n"
          "being the arithmetic's; fallback = filtered evaluations that needed exact arithmetic;\n"
          "shrunk = disagreements with a simpler grasp found.\n";
+  if (spatial)
+    out << "ref? = grasps the reference itself left undecided ('?'): tested, never compared.\n";
   std::snprintf(line, sizeof line, "%.1f s of work\n", s.seconds);
   out << line;
 }

@@ -2,10 +2,15 @@
 // build under test (kernel x precision) and through the exact reference; the
 // disagreements are counted per family, saved as they are found, and shrunk.
 //
+// A campaign is planar or spatial (CampaignConfig::dimension); one engine
+// runs both, the dimension's grasps behind fuzz/campaign_dimension.hpp.
+//
 // The campaign lives in one directory:
 //   checkpoint            the state (fuzz/campaign_state.hpp), replaced atomically
 //   disagreements.grasps  every disagreement, with its exact verdict
+//                         (disagreements.grasps3 for a spatial campaign)
 //   shrunk.grasps         for each one a simpler grasp that still disagrees
+//                         (shrunk.grasps3)
 //   summary.json          counts and rates per family (for scripts)
 //   summary.txt           the same as a table (for people)
 //
@@ -30,12 +35,14 @@ namespace fc {
 struct CampaignFiles {
   std::string dir;  // the campaign directory: the summaries go here (write_summaries)
   std::string checkpoint, disagreements, shrunk;
-  // The files in `dir`; a non-empty `checkpoint` overrides where the state goes.
-  static CampaignFiles in(const std::string& dir, const std::string& checkpoint = "");
+  // The files in `dir` of a campaign of dimension d; a non-empty
+  // `checkpoint` overrides where the state goes.
+  static CampaignFiles in(const std::string& dir, const std::string& checkpoint = "",
+                          Dimension d = Dimension::Planar);
 };
 
 struct CampaignProgress {
-  const FamilySpec& family;
+  const std::string& family;  // its canonical name
   std::uint64_t done, total;  // of this family, in this shard
   std::uint64_t disagreements;
 };
@@ -63,6 +70,8 @@ void write_summaries(const CampaignState& s, const CampaignFiles& files);
 std::string findings_header(const CampaignConfig& c, const char* what);
 
 // Reads and parses a checkpoint; throws std::runtime_error naming the file.
+// (The checkpoint names the dimension: CampaignFiles::in(dir, "",
+// load_checkpoint(...).config.dimension) then finds the finding files.)
 CampaignState load_checkpoint(const std::string& path);
 
 // The index of a family (by name) in c.families; c.families.size() if absent.

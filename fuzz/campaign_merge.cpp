@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "support/durable_file.hpp"
+#include "fuzz/campaign_dimension.hpp"
 #include "fuzz/findings_file.hpp"
 
 namespace fc {
@@ -14,10 +15,12 @@ CampaignState merge_campaigns(const std::vector<std::string>& shard_dirs, const 
   if (shard_dirs.empty()) throw std::runtime_error("nothing to merge: give the shards' directories");
   std::vector<CampaignState> shards;
   std::vector<CampaignFiles> files;
-  for (const std::string& dir : shard_dirs) {
-    files.push_back(CampaignFiles::in(dir));
-    shards.push_back(load_checkpoint(files.back().checkpoint));
+  for (const std::string& dir : shard_dirs) {  // the checkpoint says the dimension, which names the finding files
+    shards.push_back(load_checkpoint(CampaignFiles::in(dir).checkpoint));
+    files.push_back(CampaignFiles::in(dir, "", shards.back().config.dimension));
   }
+  const CampaignDimension& dim = campaign_dimension(shards[0].config.dimension);
+  const CampaignFiles target = CampaignFiles::in(out.dir, out.checkpoint, dim.dimension());
   const std::uint64_t count = shards[0].config.shard.count;
   std::vector<const std::string*> seen(count, nullptr);
   for (std::size_t i = 0; i < shards.size(); ++i) {
@@ -55,18 +58,19 @@ CampaignState merge_campaigns(const std::vector<std::string>& shard_dirs, const 
   for (const bool disagreements : {true, false}) {
     std::vector<FindingLine> lines;
     for (const CampaignFiles& f : files) {
-      std::vector<FindingLine> part = read_findings(disagreements ? f.disagreements : f.shrunk);
+      std::vector<FindingLine> part = read_findings(disagreements ? f.disagreements : f.shrunk,
+                                                    [&](std::string_view l) { return dim.is_grasp_line(l); });
       lines.insert(lines.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
     }
     std::stable_sort(lines.begin(), lines.end(), [&](const FindingLine& a, const FindingLine& b) {
       return std::make_pair(family_slot(merged.config, a.tag.family), a.tag.index) <
              std::make_pair(family_slot(merged.config, b.tag.family), b.tag.index);
     });
-    write_finding_file(merged, disagreements, lines, disagreements ? out.disagreements : out.shrunk,
+    write_finding_file(merged, disagreements, lines, disagreements ? target.disagreements : target.shrunk,
                        "the shards' finding files");
   }
-  write_file_atomically(out.checkpoint, format_state(merged));
-  write_summaries(merged, out);
+  write_file_atomically(target.checkpoint, format_state(merged));
+  write_summaries(merged, target);
   return merged;
 }
 

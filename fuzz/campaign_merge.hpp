@@ -11,6 +11,8 @@
 
 namespace fc {
 
+// The shards' checkpoints say their dimension; the finding files of `out`
+// are that dimension's (out.dir and out.checkpoint are what is used).
 // Throws std::runtime_error if a directory is not a campaign, the shards are
 // of different campaigns, a shard is missing, repeated or incomplete.
 CampaignState merge_campaigns(const std::vector<std::string>& shard_dirs, const CampaignFiles& out);

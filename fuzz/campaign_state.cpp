@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fuzz/campaign_dimension.hpp"
 #include "support/integer_text.hpp"
 
 namespace fc {
@@ -20,9 +21,9 @@ bool parse_u64(const std::string& s, std::uint64_t& v) {
   return x.has_value();
 }
 
-std::string family_list(const std::vector<FamilySpec>& families) {
+std::string family_list(const std::vector<std::string>& families) {
   std::string s;
-  for (const FamilySpec& f : families) s += (s.empty() ? "" : ",") + f.name();
+  for (const std::string& f : families) s += (s.empty() ? "" : ",") + f;
   return s;
 }
 
@@ -75,9 +76,11 @@ std::string CampaignConfig::difference(const CampaignConfig& o) const {
     return a == b ? std::string() : std::string(what) + " " + a + " != " + b;
   };
   for (const std::string& d :
-       {diff("kernel", kernel, o.kernel), diff("precision", precision.name(), o.precision.name()),
+       {diff("dimension", std::to_string(dimension_number(dimension)), std::to_string(dimension_number(o.dimension))),
+        diff("kernel", kernel, o.kernel), diff("precision", precision.name(), o.precision.name()),
         diff("reference", reference, o.reference),
         diff("zc_epsilon", exact_double(options.zc_epsilon), exact_double(o.options.zc_epsilon)),
+        diff("facets", std::to_string(options.facets), std::to_string(o.options.facets)),
         diff("families", family_list(families), family_list(o.families)),
         diff("n", std::to_string(n), std::to_string(o.n)), diff("seed", std::to_string(seed), std::to_string(o.seed)),
         diff("shard", shard.name(), o.shard.name()),
@@ -98,8 +101,19 @@ bool FamilyTally::count(Verdict got, bool exact, const FilterStats& grasp_filter
   return true;
 }
 
+bool FamilyTally::count(Verdict got, Verdict reference, const FilterStats& grasp_filter) {
+  if (reference != Verdict::Undecided) return count(got, reference == Verdict::ForceClosure, grasp_filter);
+  ++tested;
+  ++reference_undecided;
+  undecided += got == Verdict::Undecided;
+  filter.evaluations += grasp_filter.evaluations;
+  filter.fallbacks += grasp_filter.fallbacks;
+  return false;
+}
+
 FamilyTally& FamilyTally::operator+=(const FamilyTally& o) {
   for (const TallyField& f : kTallyFields) this->*f.member += o.*f.member;
+  reference_undecided += o.reference_undecided;
   filter.evaluations += o.filter.evaluations;
   filter.fallbacks += o.filter.fallbacks;
   return *this;
@@ -130,21 +144,26 @@ FamilyTally CampaignState::total() const {
 std::string format_state(const CampaignState& s) {
   const CampaignConfig& c = s.config;
   std::ostringstream out;
-  out << kMagic << '\n'
-      << "kernel " << c.kernel << '\n'
+  const bool spatial = c.dimension == Dimension::Spatial;
+  out << kMagic << '\n';
+  if (spatial) out << "dimension " << dimension_number(c.dimension) << '\n';
+  out << "kernel " << c.kernel << '\n'
       << "precision " << c.precision.name() << '\n'
       << "reference " << c.reference << '\n'
-      << "zc_epsilon " << exact_double(c.options.zc_epsilon) << '\n'
-      << "seed " << c.seed << '\n'
+      << "zc_epsilon " << exact_double(c.options.zc_epsilon) << '\n';
+  if (spatial) out << "facets " << c.options.facets << '\n';
+  out << "seed " << c.seed << '\n'
       << "n " << c.n << '\n'
       << "shard " << c.shard.name() << '\n'
       << "shrink_budget " << c.shrink_budget << '\n'
       << "families " << family_list(c.families) << '\n';
   for (std::size_t i = 0; i < s.families.size(); ++i) {
     const FamilyTally& t = s.families[i];
-    out << "family " << c.families[i].name();
+    out << "family " << c.families[i];
     for (const TallyField& f : kTallyFields) out << ' ' << f.name << ' ' << t.*f.member;
-    out << " filter_evaluations " << t.filter.evaluations << " filter_fallbacks " << t.filter.fallbacks << '\n';
+    out << " filter_evaluations " << t.filter.evaluations << " filter_fallbacks " << t.filter.fallbacks;
+    if (spatial) out << " reference_undecided " << t.reference_undecided;
+    out << '\n';
   }
   out << "seconds " << exact_double(s.seconds) << '\n' << "end\n";
   return out.str();
@@ -169,6 +188,20 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
   CampaignState s;
   CampaignConfig& c = s.config;
   std::string why;
+  {  // "dimension N" (spatial) or, in a planar checkpoint, straight "kernel ..."
+    const std::streampos at = in.tellg();
+    std::string peek;
+    if (std::getline(in, peek) && peek.compare(0, 10, "dimension ") == 0) {
+      ++number;
+      const std::optional<Dimension> d = parse_dimension(peek.substr(10));
+      if (!d) fail("bad dimension '" + peek.substr(10) + "' (2 or 3)");
+      c.dimension = *d;
+    } else {
+      in.clear();
+      in.seekg(at);
+    }
+  }
+  const bool spatial = c.dimension == Dimension::Spatial;
   c.kernel = next("kernel");
   const auto precision = parse_precision(next("precision"), &why);
   if (!precision) fail(why);
@@ -180,6 +213,11 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
     c.options.zc_epsilon = std::strtod(eps.c_str(), &end);
     if (eps.empty() || *end != '\0') fail("bad zc_epsilon '" + eps + "'");
   }
+  if (spatial) {
+    std::uint64_t facets = 0;
+    if (!parse_u64(next("facets"), facets) || facets < 1 || facets > 1000000) fail("bad facets");
+    c.options.facets = static_cast<int>(facets);
+  }
   if (!parse_u64(next("seed"), c.seed)) fail("bad seed");
   if (!parse_u64(next("n"), c.n)) fail("bad n");
   const auto shard = parse_shard(next("shard"), &why);
@@ -188,14 +226,14 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
   std::uint64_t budget = 0;
   if (!parse_u64(next("shrink_budget"), budget) || budget > 1000000) fail("bad shrink_budget");
   c.shrink_budget = static_cast<int>(budget);
-  const auto families = parse_family_list(next("families"), &why);
+  const auto families = campaign_dimension(c.dimension).parse_families(next("families"), &why);
   if (!families) fail(why);
   c.families = *families;
-  for (const FamilySpec& f : c.families) {
+  for (const std::string& f : c.families) {
     std::istringstream fields(next("family"));
     std::string family, key;
     fields >> family;
-    if (family != f.name()) fail("expected family " + f.name() + ", got '" + family + "'");
+    if (family != f) fail("expected family " + f + ", got '" + family + "'");
     FamilyTally t;
     for (const TallyField& field : kTallyFields) {
       std::string v;
@@ -206,6 +244,9 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
     if (!(fields >> key >> ve) || key != "filter_evaluations" || !parse_u64(ve, t.filter.evaluations) ||
         !(fields >> key >> vf) || key != "filter_fallbacks" || !parse_u64(vf, t.filter.fallbacks))
       fail("bad or missing filter counts in family " + family);
+    std::string vr;
+    if (spatial && (!(fields >> key >> vr) || key != "reference_undecided" || !parse_u64(vr, t.reference_undecided)))
+      fail("bad or missing 'reference_undecided' in family " + family);
     const auto [lo, hi] = shard_range(c.n, c.shard);
     if (t.cursor < lo || t.cursor > hi || t.tested != t.cursor - lo || t.disagreements > t.tested)
       fail("inconsistent counts in family " + family);

@@ -4,10 +4,12 @@
 // shards run on separate machines are merged from theirs.
 //
 //   fcstudy fuzz state v1
+//   dimension 3                 spatial campaigns only (none: planar)
 //   kernel ns
 //   precision double
 //   reference hull-exact
 //   zc_epsilon 9.9999999999999995e-07
+//   facets 16                   spatial campaigns only
 //   seed 1
 //   n 10000
 //   shard 0/1
@@ -18,7 +20,8 @@
 //   seconds 12.5
 //   end
 //
-// A family's cursor is the next index to test; the shard tests indices
+// A spatial family line ends in `reference_undecided N`. A family's cursor
+// is the next index to test; the shard tests indices
 // [lo, hi) of every family (shard_range), so the family is done when the
 // cursor reaches hi.
 #pragma once
@@ -30,7 +33,7 @@
 #include <utility>
 #include <vector>
 
-#include "corpus/degenerate_corpus.hpp"
+#include "fuzz/dimension.hpp"
 #include "kernels/evaluate.hpp"
 #include "kernels/registry.hpp"
 
@@ -49,12 +52,20 @@ std::optional<Shard> parse_shard(std::string_view text, std::string* why);
 // ranges that partition [0, n) exactly.
 std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t n, const Shard& shard);
 
+// The kernel options of a campaign or a report; each dimension reads its own.
+struct CampaignOptions {
+  double zc_epsilon = 1e-6;  // zc's termination tolerance (both dimensions)
+  int facets = 16;           // spatial peers only: a circular cone's inscribed pyramid (kDefaultPyramidFacets)
+};
+
 struct CampaignConfig {
+  Dimension dimension = Dimension::Planar;
   std::string kernel = "ns";
   PrecisionChoice precision;
   std::string reference = "hull-exact";  // run at precision exact
-  KernelOptions options;
-  std::vector<FamilySpec> families;
+  CampaignOptions options;
+  // Canonical family names of the dimension (CampaignDimension::parse_families).
+  std::vector<std::string> families;
   std::uint64_t n = 10000;  // grasps per family, over all shards
   std::uint64_t seed = 1;
   Shard shard;
@@ -77,6 +88,9 @@ struct FamilyTally {
   std::uint64_t false_force_closure = 0;  // said 1, exact 0
   std::uint64_t missed_force_closure = 0;  // said 0, exact 1
   std::uint64_t undecided = 0;             // '?' (interval): never a disagreement
+  // The reference's own '?' (spatial hull-exact where its pyramids never
+  // close): such a grasp is tested but not compared; never a disagreement.
+  std::uint64_t reference_undecided = 0;
   // double builds only: disagreements already in the exact verdict of the
   // input rounded to doubles (the rest are the arithmetic's)
   std::uint64_t input_rounding = 0;
@@ -87,6 +101,8 @@ struct FamilyTally {
   // Counts one tested grasp (the cursor aside): the build's verdict, the
   // exact one, and the filter's work on it. True if they disagree.
   bool count(Verdict got, bool exact, const FilterStats& grasp_filter);
+  // The same with the reference's verdict, which may be Undecided.
+  bool count(Verdict got, Verdict reference, const FilterStats& grasp_filter);
   FamilyTally& operator+=(const FamilyTally& o);
 };
 

@@ -54,6 +54,11 @@ std::string format_finding(const Grasp& g, const FindingTag& tag) {
   write_grasp_line(line, g);
   std::string text = line.str();
   if (!text.empty() && text.back() == '\n') text.pop_back();
+  return format_finding(text, tag);
+}
+
+std::string format_finding(const std::string& grasp_line, const FindingTag& tag) {
+  std::string text = grasp_line;
   text += kTagStart + tag.kind + " family=" + tag.family + " index=" + std::to_string(tag.index) +
           " got=" + verdict_char(tag.got);
   if (!tag.extra.empty()) text += " " + tag.extra;
@@ -61,6 +66,11 @@ std::string format_finding(const Grasp& g, const FindingTag& tag) {
 }
 
 std::vector<FindingLine> read_findings(const std::string& path) {
+  return read_findings(path, [](std::string_view line) { return parse_grasp_line(line).has_value(); });
+}
+
+std::vector<FindingLine> read_findings(const std::string& path,
+                                       const std::function<bool(std::string_view)>& is_grasp_line) {
   std::vector<FindingLine> out;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -70,7 +80,7 @@ std::vector<FindingLine> read_findings(const std::string& path) {
   std::string line;
   while (std::getline(in, line)) {
     FindingLine f;
-    if (!parse_tag(line, f.tag) || !parse_grasp_line(line)) continue;
+    if (!parse_tag(line, f.tag) || !is_grasp_line(line)) continue;
     f.text = std::move(line);
     out.push_back(std::move(f));
   }

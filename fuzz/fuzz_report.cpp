@@ -4,10 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "fuzz/campaign_dimension.hpp"
 #include "support/json_text.hpp"
 #include "support/output_dir.hpp"
 #include "support/parallel.hpp"
@@ -56,21 +59,27 @@ FuzzReport run_fuzz_report(const FuzzReportConfig& config,
   FuzzReport r;
   r.config = config;
   FuzzReportConfig& c = r.config;
+  const CampaignDimension& dim = campaign_dimension(c.dimension);
+  const std::vector<KernelInfo>& catalog = dim.kernels();
   if (c.kernels.empty())
-    for (const KernelInfo& k : kernel_catalog())
+    for (const KernelInfo& k : catalog)
       if (k.name != c.reference) c.kernels.push_back(k.name);
   if (c.precisions.empty()) c.precisions = {Kind::Double, Kind::Interval, Kind::Filtered, Kind::Exact};
-  if (c.families.empty())
-    for (const FamilyInfo& f : corpus_families()) c.families.push_back(FamilySpec{f.family, 0});
+  if (c.families.empty()) c.families = dim.all_families();
   r.families = c.families;
-  for (const std::string& k : c.kernels)
-    if (!find_kernel(k)) Classifier(k, PrecisionChoice{});  // throws the registry's message
+  auto info_of = [&](const std::string& name) -> const KernelInfo& {
+    for (const KernelInfo& k : catalog)
+      if (k.name == name) return k;
+    dim.check_build(name, PrecisionChoice{}, c.options);  // throws the registry's message
+    throw std::invalid_argument("unknown kernel '" + name + "'");
+  };
+  for (const std::string& k : c.kernels) info_of(k);
   const PrecisionChoice exact{Kind::Exact};
-  Classifier(c.reference, exact);
+  dim.check_build(c.reference, exact, c.options);
 
   std::size_t cells_total = 0;
   for (const std::string& k : c.kernels)
-    for (Kind p : c.precisions) cells_total += runs_in(*find_kernel(k), p) ? r.families.size() : 0;
+    for (Kind p : c.precisions) cells_total += runs_in(info_of(k), p) ? r.families.size() : 0;
   std::size_t cells_done = 0;
   const int threads = resolve_thread_count(c.threads);
   const auto began = Clock::now();
@@ -78,15 +87,17 @@ FuzzReport run_fuzz_report(const FuzzReportConfig& config,
   // Family-major, so only one family's grasps and exact verdicts are held.
   std::vector<FuzzReportCell> by_family;
   for (std::size_t f = 0; f < r.families.size(); ++f) {
-    std::vector<Grasp> grasps(c.n);
-    std::vector<std::uint8_t> truth(c.n);
+    const std::unique_ptr<FamilySample> sample =
+        dim.sample(r.families[f], c.seed, c.n, c.options, c.reference, threads);
+    std::vector<Verdict> truth(c.n);
     r.exact_force_closure.push_back(parallel_sum(c.n, threads, [&](std::size_t i) -> std::uint64_t {
-      grasps[i] = corpus_grasp(r.families[f], c.seed, i);
-      truth[i] = Classifier(c.reference, exact).classify(grasps[i]) == Verdict::ForceClosure;
-      return truth[i];
+      truth[i] = sample->reference(i);
+      return truth[i] == Verdict::ForceClosure;
     }));
+    r.reference_undecided.push_back(
+        static_cast<std::uint64_t>(std::count(truth.begin(), truth.end(), Verdict::Undecided)));
     for (const std::string& kernel : c.kernels) {
-      const KernelInfo& info = *find_kernel(kernel);
+      const KernelInfo& info = info_of(kernel);
       for (Kind p : c.precisions) {
         if (!runs_in(info, p)) continue;
         FuzzReportCell cell{kernel, PrecisionChoice{p}, f, {}, 0};
@@ -94,9 +105,7 @@ FuzzReport run_fuzz_report(const FuzzReportConfig& config,
         std::vector<FilterStats> stats(c.n);
         const auto t0 = Clock::now();
         parallel_sum(c.n, threads, [&](std::size_t i) -> std::uint64_t {
-          Classifier build(kernel, cell.precision, c.options);
-          got[i] = build.classify(grasps[i]);
-          stats[i] = build.stats().filter;
+          got[i] = sample->classify(kernel, cell.precision, i, &stats[i]);
           return 0;
         });
         cell.seconds = seconds_since(t0);
@@ -104,13 +113,11 @@ FuzzReport run_fuzz_report(const FuzzReportConfig& config,
         for (std::size_t i = 0; i < c.n; ++i) t.count(got[i], truth[i], stats[i]);
         t.cursor = c.n;
         by_family.push_back(std::move(cell));
-        if (progress) progress(kernel + " " + PrecisionChoice{p}.name() + " " + r.families[f].name(), ++cells_done,
+        if (progress) progress(kernel + " " + PrecisionChoice{p}.name() + " " + r.families[f], ++cells_done,
                                cells_total);
       }
-      const auto& timed = filter_cost_kernels();
-      if (c.time_filter && runs_in(info, Kind::Filtered) &&
-          std::find(timed.begin(), timed.end(), kernel) != timed.end())
-        r.costs.push_back({kernel, f, measure_filter_cost(kernel, grasps)});
+      if (c.time_filter && runs_in(info, Kind::Filtered))
+        if (const std::optional<FilterCost> cost = sample->filter_cost(kernel)) r.costs.push_back({kernel, f, *cost});
     }
   }
   // Kernel-major order for the tables: stable over the family-major runs.
@@ -124,14 +131,21 @@ FuzzReport run_fuzz_report(const FuzzReportConfig& config,
 
 void write_fuzz_report_markdown(std::ostream& out, const FuzzReport& r) {
   const FuzzReportConfig& c = r.config;
-  out << "# Fuzz report: every build against " << c.reference << " (exact)\n\n"
-      << c.n << " grasps per family (corpus_grasp indices 0.." << c.n - 1 << ", seed " << c.seed
-      << "; the grasps `fcstudy fuzz` and `fcstudy corpus gen` give). A cell is the number of\n"
+  const bool spatial = c.dimension == Dimension::Spatial;
+  out << "# Fuzz report" << (spatial ? " (spatial)" : "") << ": every build against " << c.reference
+      << " (exact)\n\n"
+      << c.n << " grasps per family (" << (spatial ? "corpus_grasp3" : "corpus_grasp") << " indices 0.." << c.n - 1
+      << ", seed " << c.seed << "; the grasps `fcstudy fuzz" << (spatial ? " --dim 3" : "") << "` and `fcstudy corpus "
+      << (spatial ? "gen3d" : "gen") << "` give). A cell is the number of\n"
          "grasps on which the build's verdict differs from the exact one, with its rate; `?` answers of\n"
-         "the interval build are not disagreements and are counted apart.\n\n";
+         "the interval build are not disagreements and are counted apart.\n";
+  if (spatial)
+    out << "Grasps the reference itself leaves undecided (its `?`) are compared with nothing; the row\n"
+           "*reference undecided* counts them.\n";
+  out << '\n';
   auto header = [&](const char* first) {
     out << "| " << first << " |";
-    for (const FamilySpec& f : r.families) out << ' ' << f.name() << " |";
+    for (const std::string& f : r.families) out << ' ' << f << " |";
     out << "\n|---|";
     for (std::size_t i = 0; i < r.families.size(); ++i) out << "---:|";
     out << '\n';
@@ -141,6 +155,11 @@ void write_fuzz_report_markdown(std::ostream& out, const FuzzReport& r) {
   out << "| *exact force closure* |";
   for (std::size_t f = 0; f < r.families.size(); ++f) out << ' ' << r.exact_force_closure[f] << " |";
   out << '\n';
+  if (spatial) {
+    out << "| *reference undecided* |";
+    for (std::size_t f = 0; f < r.families.size(); ++f) out << ' ' << r.reference_undecided[f] << " |";
+    out << '\n';
+  }
   std::string last;
   for (const FuzzReportCell& cell : r.cells) {
     const std::string name = build_name(cell);
@@ -197,7 +216,7 @@ void write_fuzz_report_markdown(std::ostream& out, const FuzzReport& r) {
       tested += t.tested;
       if (rate(t.disagreements, t.tested) > worst_rate) {
         worst_rate = rate(t.disagreements, t.tested);
-        worst = r.families[f].name();
+        worst = r.families[f];
       }
     }
     if (total == 0)
@@ -233,7 +252,7 @@ void write_fuzz_report_csv(std::ostream& out, const FuzzReport& r) {
          "filtered_over_double\n";
   for (const FuzzReportCell& c : r.cells) {
     const FamilyTally& t = c.tally;
-    out << csv_field(c.kernel) << ',' << csv_field(c.precision.name()) << ',' << csv_field(r.families[c.family].name())
+    out << csv_field(c.kernel) << ',' << csv_field(c.precision.name()) << ',' << csv_field(r.families[c.family])
         << ',' << t.tested << ',' << t.disagreements << ',' << rate(t.disagreements, t.tested) << ','
         << t.false_force_closure << ',' << t.missed_force_closure << ',' << t.undecided << ','
         << t.exact_force_closure << ',' << t.filter.evaluations << ',' << t.filter.fallbacks << ','
@@ -248,13 +267,15 @@ void write_fuzz_report_csv(std::ostream& out, const FuzzReport& r) {
 void write_fuzz_report_json(std::ostream& out, const FuzzReport& r) {
   Json families = Json::array();
   for (std::size_t f = 0; f < r.families.size(); ++f)
-    families.push_back({{"family", r.families[f].name()}, {"exact_force_closure", r.exact_force_closure[f]}});
+    families.push_back({{"family", r.families[f]},
+                        {"exact_force_closure", r.exact_force_closure[f]},
+                        {"reference_undecided", r.reference_undecided[f]}});
   Json cells = Json::array();
   for (const FuzzReportCell& c : r.cells) {
     const FamilyTally& t = c.tally;
     Json cell = {{"kernel", c.kernel},
                  {"precision", c.precision.name()},
-                 {"family", r.families[c.family].name()},
+                 {"family", r.families[c.family]},
                  {"tested", t.tested},
                  {"disagreements", t.disagreements},
                  {"rate", rate(t.disagreements, t.tested)},
@@ -272,7 +293,8 @@ void write_fuzz_report_json(std::ostream& out, const FuzzReport& r) {
     }
     cells.push_back(std::move(cell));
   }
-  out << json_text({{"reference", r.config.reference},
+  out << json_text({{"dimension", dimension_number(r.config.dimension)},
+                    {"reference", r.config.reference},
                     {"n", r.config.n},
                     {"seed", r.config.seed},
                     {"seconds", r.seconds},
@@ -300,7 +322,7 @@ std::string fuzz_report_svg(const FuzzReport& r) {
   head.anchor = "middle";
   head.bold = true;
   for (std::size_t f = 0; f < r.families.size(); ++f)
-    svg.text(left + cell_w * (static_cast<double>(f) + 0.5), top - 6, r.families[f].name(), head);
+    svg.text(left + cell_w * (static_cast<double>(f) + 0.5), top - 6, r.families[f], head);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const double y = top + cell_h * static_cast<double>(i);
     SvgTextStyle label = small;

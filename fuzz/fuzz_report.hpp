@@ -17,13 +17,14 @@
 namespace fc {
 
 struct FuzzReportConfig {
+  Dimension dimension = Dimension::Planar;        // planar or spatial kernels and families
   std::vector<std::string> kernels;               // empty: every kernel of the catalogue but the reference
   std::vector<PrecisionChoice::Kind> precisions;  // empty: double, interval, filtered, exact
-  std::vector<FamilySpec> families;               // empty: every family
+  std::vector<std::string> families;              // canonical names; empty: every family
   std::uint64_t n = 1000;                         // grasps per family
   std::uint64_t seed = 1;
   int threads = 0;
-  KernelOptions options;
+  CampaignOptions options;
   std::string reference = "hull-exact";
   bool time_filter = true;  // measure the filtered builds' cost (single-threaded)
 };
@@ -44,8 +45,9 @@ struct FuzzReportCost {
 
 struct FuzzReport {
   FuzzReportConfig config;             // with the defaults filled in
-  std::vector<FamilySpec> families;
+  std::vector<std::string> families;
   std::vector<std::uint64_t> exact_force_closure;  // per family
+  std::vector<std::uint64_t> reference_undecided;  // per family: the reference's own '?' (spatial)
   std::vector<FuzzReportCell> cells;   // kernel-major, then precision, then family
   std::vector<FuzzReportCost> costs;
   double seconds = 0;

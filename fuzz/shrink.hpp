@@ -16,17 +16,16 @@
 #include <functional>
 
 #include "corpus/grasp.hpp"
+#include "fuzz/greedy_shrink.hpp"
 
 namespace fc {
 
 // The total bit length of every numerator and denominator of the grasp.
 std::size_t grasp_size_bits(const Grasp& g);
 
-struct ShrinkResult {
-  Grasp grasp;              // the simplest disagreeing grasp found (g itself if none)
-  bool simplified = false;  // grasp_size_bits(grasp) < grasp_size_bits(g)
-  int evaluations = 0;      // calls of still_disagrees
-};
+// grasp: the simplest disagreeing grasp found (g itself if none);
+// simplified: grasp_size_bits(grasp) < grasp_size_bits(g).
+using ShrinkResult = ShrinkResultOf<Grasp>;
 
 // still_disagrees(candidate) must return true iff the build under test and
 // the reference disagree on the candidate. It is called at most `budget`

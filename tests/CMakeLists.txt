@@ -25,3 +25,5 @@ add_subdirectory(layers)
 add_test(NAME house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_test.sh ${CMAKE_SOURCE_DIR})
 # The 3D commands end to end: classify3d, corpus gen3d, bench3d.
 add_test(NAME cli3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_test.sh $<TARGET_FILE:fcstudy>)
+# Spatial fuzz campaigns end to end: fuzz --dim 3, resume, merge, report.
+add_test(NAME cli3d_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_fuzz_test.sh $<TARGET_FILE:fcstudy>)

@@ -8,6 +8,7 @@
 
 #include "corpus/grasps_io.hpp"
 #include "fuzz/campaign.hpp"
+#include "fuzz/campaign_dimension.hpp"
 #include "fuzz/campaign_merge.hpp"
 #include "fuzz/findings_file.hpp"
 #include "test_support.hpp"
@@ -33,7 +34,7 @@ CampaignConfig double_campaign() {
   c.kernel = "ns-hom";
   c.precision = fc::PrecisionChoice{fc::PrecisionChoice::Kind::Double};
   std::string why;
-  c.families = *fc::parse_family_list("copunctual,scaled,generic", &why);
+  c.families = *fc::planar_campaign_dimension().parse_families("copunctual,scaled,generic", &why);
   c.n = 2500;  // three batches a family, the last one short
   c.seed = 3;
   c.shrink_budget = 60;
@@ -169,13 +170,13 @@ TEST_CASE("filtered and exact NS builds never disagree with the exact reference 
       c.kernel = kernel;
       std::string why;
       c.precision = *fc::parse_precision(precision, &why);
-      c.families = *fc::parse_family_list("all", &why);
+      c.families = fc::planar_campaign_dimension().all_families();
       c.n = 1500;
       c.seed = fc::test::seed(21);
       c.shrink_budget = 0;
       const fc::CampaignRun run = fc::run_campaign(c, CampaignFiles::in(tmp.sub(std::string(kernel) + precision)));
       for (std::size_t f = 0; f < c.families.size(); ++f) {
-        INFO(kernel << " " << precision << " " << c.families[f].name());
+        INFO(kernel << " " << precision << " " << c.families[f]);
         CHECK(run.state.families[f].disagreements == 0);
         CHECK(run.state.families[f].tested == c.n);
       }
@@ -185,7 +186,7 @@ TEST_CASE("filtered and exact NS builds never disagree with the exact reference 
         // scaled: the power-of-two renormalization keeps 2^+-700 inputs in the
         // filter; without it ns-hom's semi-static range check sent 98% to exact.
         for (std::size_t f = 0; f < c.families.size(); ++f)
-          if (std::string(kernel) == "ns-hom" && c.families[f].family == fc::CorpusFamily::Scaled)
+          if (std::string(kernel) == "ns-hom" && c.families[f] == "scaled")
             CHECK(run.state.families[f].filter.fallbacks * 10 < c.n * 6);  // under 60%
       }
     }
@@ -197,7 +198,7 @@ TEST_CASE("double NS disagrees on the scaled family, where its products leave do
   c.kernel = "ns";
   c.precision = fc::PrecisionChoice{fc::PrecisionChoice::Kind::Double};
   std::string why;
-  c.families = *fc::parse_family_list("scaled", &why);
+  c.families = {"scaled"};
   c.n = 1000;
   c.shrink_budget = 100;
   const fc::CampaignRun run = fc::run_campaign(c, CampaignFiles::in(tmp.sub("d")));
