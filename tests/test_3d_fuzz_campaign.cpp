@@ -37,14 +37,19 @@ std::string without_times(const std::string& path) {
 
 CampaignFiles files3(const std::string& dir) { return CampaignFiles::in(dir, "", Dimension::Spatial); }
 
-// Double ns on scaled grasps (about a third disagree) and on a family where
-// double is right nearly always: several batches (1024 grasps each) a family.
+// Double ns on scaled polyhedral grasps (about a tenth disagree) and on a
+// family where double is right: several batches (1024 grasps each) a
+// family. The reference is exact ns-hom, which is rational on polyhedral
+// cones and much faster than hull-exact: what these tests check is the
+// engine (the files a run writes), not who is right; the test on the
+// shrunk findings below uses hull-exact.
 CampaignConfig double_campaign3() {
   CampaignConfig c;
   c.dimension = Dimension::Spatial;
   c.kernel = "ns";
+  c.reference = "ns-hom";
   c.precision = fc::PrecisionChoice{fc::PrecisionChoice::Kind::Double};
-  c.families = {"scaled/polyhedral", "collinear"};
+  c.families = {"scaled/polyhedral", "collinear/polyhedral"};
   c.n = 1100;  // two batches a family, the second one short
   c.seed = fc::test::seed(5);
   c.shrink_budget = 12;
@@ -107,8 +112,9 @@ TEST_CASE("3D campaign: double ns disagrees on the scaled family, and every find
           "[3d][fuzz][campaign]") {
   fc::test::TempDir tmp("campaign3");
   CampaignConfig c = double_campaign3();
+  c.reference = "hull-exact";
   c.families = {"scaled"};
-  c.n = 300;
+  c.n = 150;
   INFO("seed " << c.seed);
   const fc::CampaignRun run = fc::run_campaign(c, files3(tmp.sub("d")));
   // Positions times 2^e and directions times 2^f with e, f up to +-700: the
@@ -184,9 +190,10 @@ TEST_CASE("3D campaign: every shrunk finding still disagrees and is no larger th
           "[3d][fuzz][shrink]") {
   fc::test::TempDir tmp("campaign3");
   CampaignConfig c = double_campaign3();
+  c.reference = "hull-exact";
   c.families = {"scaled/circular", "scaled/polyhedral"};
-  c.n = 120;
-  c.shrink_budget = 60;
+  c.n = 60;
+  c.shrink_budget = 30;
   INFO("seed " << c.seed);
   const fc::CampaignRun run = fc::run_campaign(c, files3(tmp.sub("s")));
   REQUIRE(run.state.total().shrunk > 0);

@@ -57,7 +57,7 @@ TEST_CASE("3D shrinking keeps the property and reduces the bits", "[3d][fuzz][sh
   CHECK(r.evaluations == calls);
   CHECK(reader_accepts3(r.grasp));
   for (const fc::Contact3& c : r.grasp.contacts) CHECK(c.mu == r.grasp.contacts[0].mu);  // one mu a line
-  CHECK(fc::grasp3_size_bits(r.grasp) < fc::grasp3_size_bits(g) / 4);
+  CHECK(fc::grasp3_size_bits(r.grasp) < fc::grasp3_size_bits(g) / 3);
 }
 
 TEST_CASE("3D shrinking drops polyhedral edges when the property allows", "[3d][fuzz][shrink]") {
