@@ -27,3 +27,5 @@ add_test(NAME house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_test.sh
 add_test(NAME cli3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_test.sh $<TARGET_FILE:fcstudy>)
 # The mesh commands end to end: corpus3d objects, sample, triples.
 add_test(NAME cli_mesh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mesh_test.sh $<TARGET_FILE:fcstudy>)
+# Spatial fuzz campaigns end to end: fuzz --dim 3, resume, merge, report.
+add_test(NAME cli3d_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_fuzz_test.sh $<TARGET_FILE:fcstudy>)
