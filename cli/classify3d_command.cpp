@@ -58,9 +58,7 @@ int run_classify3d(const Options& o) {
     return kExitBadInput;
   }
   const ClassifyRun run{"classify3d", o.stats, o.keep_going, o.kernel, o.precision.name()};
-  return classify_files(
-      run, o.files, [](std::istream& in, const std::string& name) { return read_grasps3(in, name); },
-      [](const std::string& path) { return read_grasps3_file(path); }, *classifier);
+  return classify_files<Grasp3>(run, o.files, parse_grasp3_file_line, *classifier);
 }
 
 }  // namespace

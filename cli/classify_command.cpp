@@ -53,10 +53,8 @@ int run_classify(const Options& o) {
     return kExitBadInput;
   }
 
-  const ClassifyRun run{"classify", o.stats, o.keep_going, o.kernel, precision.name()};
-  return classify_files(
-      run, o.files, [](std::istream& in, const std::string& name) { return read_grasps(in, name); },
-      [](const std::string& path) { return read_grasps_file(path); }, *classifier);
+  const ClassifyRun run{"classify", o.stats, o.keep_going, o.kernel, precision.name(), /*parallel_verdicts=*/true};
+  return classify_files<Grasp>(run, o.files, parse_grasp_file_line, *classifier);
 }
 
 }  // namespace

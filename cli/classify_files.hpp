@@ -1,20 +1,26 @@
-// The loop `fcstudy classify` and `fcstudy classify3d` share: read every
-// file first (a bad line anywhere means no verdict anywhere, unless
-// --keep-going, which prints '!' for it), then one verdict character a grasp
-// line, in input order, with a progress line on long inputs and the
-// --stats counters on stderr. `Reader` is the file kind's reader
-// (read_grasps / read_grasps3 and their _file forms), `Classifier` the bound
-// kernel (Classifier / Classifier3); both kinds' results have the same shape.
+// The loop `fcstudy classify` and `fcstudy classify3d` share: every file is
+// read (a bad line anywhere means no verdict anywhere, unless --keep-going,
+// which prints '!' for it), then one verdict character a grasp line is
+// printed, in input order, with a progress line on long inputs and the
+// --stats counters on stderr. Errors go to stderr as they are found, in file
+// order, each file's whole-file error (if any) after its lines.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
 #include "corpus/line_reader.hpp"
+#include "corpus/stream_reader.hpp"
 #include "kernels/registry.hpp"
 
 namespace fc::cli {
@@ -24,53 +30,113 @@ struct ClassifyRun {
   bool stats = false;
   bool keep_going = false;
   std::string kernel, precision;  // for --stats
+  // Verdicts computed by the reading threads, one copy of the classifier
+  // each (the planar kernels are pure functions of the grasp, as the fuzz
+  // campaigns already rely on); else on the calling thread, in file order.
+  bool parallel_verdicts = false;
 };
 
-template <class ReadStream, class ReadFile, class Classifier>
-int classify_files(const ClassifyRun& run, const std::vector<std::string>& files, ReadStream read_stream,
-                   ReadFile read_file, Classifier& classifier) {
+// The --stats counters of several classifiers together.
+inline void add_stats(ClassifyStats& into, const ClassifyStats& s) {
+  into.grasps += s.grasps;
+  into.force_closure += s.force_closure;
+  into.undecided += s.undecided;
+  into.filter.evaluations += s.filter.evaluations;
+  into.filter.fallbacks += s.filter.fallbacks;
+  into.library_precision_errors += s.library_precision_errors;
+}
+
+// `G` is the file kind's grasp (Grasp, Grasp3), `parse` its per-line parser
+// (parse_grasp_file_line, parse_grasp3_file_line), `classifier` the bound
+// kernel (Classifier, Classifier3), copied per thread for parallel verdicts.
+// Files stream through corpus/stream_reader.hpp, lines parsed
+// in parallel; what is kept until the end, for the all-or-nothing rule, is
+// one verdict byte a line ('!' for a bad one), never the grasps. After the
+// first bad line without --keep-going nothing will be printed, so the rest is
+// read for its errors only.
+template <class G, class Parse, class Classifier>
+int classify_files(const ClassifyRun& run, const std::vector<std::string>& files, Parse parse,
+                   const Classifier& classifier) {
   if (files.empty()) {
     std::fprintf(stderr, "fcstudy %s: no input (name files, or - for standard input)\n", run.me);
     return kExitBadInput;
   }
-  using Result = decltype(read_file(files.front()));
-  std::vector<Result> inputs;
-  bool any_error = false;
-  std::uint64_t total = 0;
+  std::uint64_t total_bytes = 0;  // the progress line counts bytes: lines are not known before reading
   for (const std::string& f : files) {
-    inputs.push_back(f == "-" ? read_stream(std::cin, "<stdin>") : read_file(f));
-    any_error = any_error || !inputs.back().ok();
-    total += inputs.back().grasps.size();
+    std::error_code ec;
+    if (f != "-")
+      if (const auto size = std::filesystem::file_size(f, ec); !ec) total_bytes += size;
   }
-  for (const Result& r : inputs)
-    for (const ReadError& e : r.errors) std::fprintf(stderr, "%s\n", e.message().c_str());
+  Progress progress(run.me, total_bytes);
+  std::uint64_t bytes_before = 0;  // of the files done
+  bool any_error = false;
+  std::string verdicts;  // one byte a grasp or bad line, in input order
+
+  StreamOptions options;
+  options.threads = resolve_thread_count(0);
+  std::vector<Classifier> classifiers(run.parallel_verdicts ? options.threads : 1, classifier);
+  struct Classified {
+    G grasp;
+    Verdict verdict = Verdict::Undecided;
+  };
+  // Whether verdicts are still wanted: not after a bad line without
+  // --keep-going. Read by the parsing threads, written only between chunks.
+  bool wanted = true;
+  auto parse_and_classify = [&](std::string_view line, std::size_t column_base, Classified& out,
+                                std::string* why, bool* blank) {
+    if (!parse(line, column_base, out.grasp, why, blank)) return false;
+    if (run.parallel_verdicts && wanted) out.verdict = classifiers[omp_get_thread_num()].classify(out.grasp);
+    return true;
+  };
+  auto report = [&](const ReadError& e) {
+    progress.log(e.message());
+    any_error = true;
+    wanted = run.keep_going;
+  };
+  for (const std::string& f : files) {
+    const std::string name = f == "-" ? "<stdin>" : f;
+    std::ifstream file;
+    std::string why;
+    if (f != "-" && !line_reader::open_corpus_file(f, file, &why)) {
+      report({f, 0, std::move(why)});
+      continue;
+    }
+    std::istream& in = f == "-" ? std::cin : file;
+    const StreamSummary s = stream_lines<Classified>(
+        in, name, parse_and_classify,
+        [&](LineOutcome<Classified>& o) {
+          if (!o.is_grasp) {
+            report({name, o.line_number, std::move(o.why)});
+            verdicts += '!';
+          } else if (!wanted) {
+            verdicts += '-';  // never printed: the run prints nothing
+          } else {
+            verdicts += verdict_char(run.parallel_verdicts ? o.grasp.verdict : classifiers[0].classify(o.grasp.grasp));
+          }
+        },
+        [&](const StreamSummary& so_far) { progress.update(bytes_before + so_far.bytes); }, options);
+    bytes_before += s.bytes;
+    if (s.stream_error) report(*s.stream_error);
+  }
+  if (total_bytes > 0) progress.update(total_bytes);
+  progress.finish();
   if (any_error && !run.keep_going) return kExitBadInput;
 
-  Progress progress(run.me, total);
   std::string out;
-  std::uint64_t done = 0;
-  for (const Result& r : inputs) {
-    for (const ReadEntry& e : r.entries) {
-      if (!e.is_grasp) {
-        out += "!\n";
-        continue;
-      }
-      out += verdict_char(classifier.classify(r.grasps[e.index].grasp));
-      out += '\n';
-      if ((++done & 0x3fff) == 0) progress.update(done);
-      if (out.size() > (1u << 16)) {
-        std::fwrite(out.data(), 1, out.size(), stdout);
-        out.clear();
-      }
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    out += verdicts[i];
+    out += '\n';
+    if (out.size() > (1u << 16)) {
+      std::fwrite(out.data(), 1, out.size(), stdout);
+      out.clear();
     }
   }
   std::fwrite(out.data(), 1, out.size(), stdout);
   std::fflush(stdout);
-  if (total > 0x3fff) progress.update(done);
-  progress.finish();
 
   if (run.stats) {
-    const ClassifyStats& s = classifier.stats();
+    ClassifyStats s;
+    for (const Classifier& c : classifiers) add_stats(s, c.stats());
     std::fprintf(stderr, "kernel=%s\nprecision=%s\ngrasps=%llu\nforce_closure=%llu\nundecided=%llu\n",
                  run.kernel.c_str(), run.precision.c_str(), static_cast<unsigned long long>(s.grasps),
                  static_cast<unsigned long long>(s.force_closure), static_cast<unsigned long long>(s.undecided));

@@ -36,78 +36,111 @@ const KindInfo& info(Kind k) {
   return k == Kind::Plain ? plain : k == Kind::Mus ? mus : cone;
 }
 
-std::optional<Grasp> parse_line(std::string_view line, std::size_t column_base, std::string* why,
-                                bool* is_blank) {
+bool reject(std::string* why, std::string reason) {
+  if (why) *why = std::move(reason);
+  return false;
+}
+
+// The number a value token (0-based, after the keyword) of a line kind sets.
+// A plain line's shared mu lands in contact 1 and is copied to the others.
+mpq_class& value_slot(Kind kind, Grasp& g, std::size_t i) {
+  const std::size_t per = info(kind).per_contact.size();
+  if (i == 3 * per) return g.contacts[0].mu;
+  Contact& c = g.contacts[i / per];
+  switch (i % per) {
+    case 0: return c.x;
+    case 1: return c.y;
+    case 2: return kind == Kind::Cone ? c.lx : c.nx;
+    case 3: return kind == Kind::Cone ? c.ly : c.ny;
+    case 4: return kind == Kind::Cone ? c.rx : c.mu;
+    default: return c.ry;
+  }
+}
+
+// Parses into `g` in place: the numbers are written into g's own rationals,
+// so a caller that parses line after line into the same grasp (the
+// streaming reader's chunks) stops allocating once they are large enough.
+// Every field a fresh grasp would hold is set (the unused form's to 0), so
+// the result is the grasp a fresh parse gives. On a bad line g is garbage.
+bool parse_line_into(std::string_view line, std::size_t column_base, Grasp& g, std::string* why,
+                     bool* is_blank) {
   if (is_blank) *is_blank = false;
-  std::optional<std::vector<Token>> split = line_reader::split_line(line, column_base, why);
-  if (!split) return std::nullopt;
-  const std::vector<Token>& tokens = *split;
+  thread_local std::vector<Token> tokens;  // its capacity is kept from line to line
+  if (!line_reader::split_line_into(line, column_base, tokens, why)) return false;
   if (tokens.empty()) {
     if (is_blank) *is_blank = true;
     if (why) why->clear();
-    return std::nullopt;
+    return false;
   }
 
   Kind kind = Kind::Plain;
   if (tokens[0].text == "mus") kind = Kind::Mus;
   else if (tokens[0].text == "cone") kind = Kind::Cone;
   else if (line_reader::is_unknown_keyword(tokens[0].text))
-    return fail(why, "unknown line kind " + quote(tokens[0].text) +
-                         " (a line starts with a number, 'mus' or 'cone')");
+    return reject(why, "unknown line kind " + quote(tokens[0].text) +
+                           " (a line starts with a number, 'mus' or 'cone')");
   const KindInfo& k = info(kind);
   const std::size_t first = k.keyword ? 1 : 0;
   const std::size_t values = 3 * k.per_contact.size() + (k.shared_mu ? 1 : 0);
   const std::size_t found = tokens.size() - first;
   if (found != values && found != values + 1) {
     const std::string where = k.keyword ? std::string(" after '") + k.keyword + "'" : "";
-    return fail(why, line_reader::wrong_token_count(found, where, values, k.layout));
+    return reject(why, line_reader::wrong_token_count(found, where, values, k.layout));
   }
 
-  std::vector<mpq_class> v;
-  v.reserve(values);
   for (std::size_t i = 0; i < values; ++i) {
     const Token& t = tokens[first + i];
-    const std::size_t per = k.per_contact.size();
-    std::string field = i < 3 * per ? std::string(k.per_contact[i % per]) + std::to_string(i / per + 1)
-                                    : std::string("mu");
     std::string reason;
-    std::optional<mpq_class> q = parse_rational(t.text, &reason);
-    if (!q) return fail(why, line_reader::bad_number(first + i + 1, field, t, reason));
-    v.push_back(std::move(*q));
+    if (!parse_rational_into(t.text, value_slot(kind, g, i), &reason)) {
+      const std::size_t per = k.per_contact.size();
+      const std::string field = i < 3 * per ? std::string(k.per_contact[i % per]) + std::to_string(i / per + 1)
+                                            : std::string("mu");
+      return reject(why, line_reader::bad_number(first + i + 1, field, t, reason));
+    }
   }
 
-  Grasp g;
+  g.expected.reset();
   if (found == values + 1) {
     bool verdict = false;
-    if (!line_reader::parse_expected_verdict(tokens.back(), tokens.size(), &verdict, why))
-      return std::nullopt;
+    if (!line_reader::parse_expected_verdict(tokens.back(), tokens.size(), &verdict, why)) return false;
     g.expected = verdict;
   }
 
   for (int c = 0; c < 3; ++c) {
-    const std::string who = "contact " + std::to_string(c + 1) + ": ";
-    const std::size_t base = static_cast<std::size_t>(c) * k.per_contact.size();
-    const mpq_class& x = v[base];
-    const mpq_class& y = v[base + 1];
+    Contact& ct = g.contacts[c];
+    auto who = [c] { return "contact " + std::to_string(c + 1) + ": "; };  // built for a message only
     if (kind == Kind::Cone) {
-      const mpq_class &lx = v[base + 2], &ly = v[base + 3], &rx = v[base + 4], &ry = v[base + 5];
-      if (sgn(lx) == 0 && sgn(ly) == 0) return fail(why, who + "zero left cone edge (lx = ly = 0)");
-      if (sgn(rx) == 0 && sgn(ry) == 0) return fail(why, who + "zero right cone edge (rx = ry = 0)");
+      const mpq_class &lx = ct.lx, &ly = ct.ly, &rx = ct.rx, &ry = ct.ry;
+      if (sgn(lx) == 0 && sgn(ly) == 0) return reject(why, who() + "zero left cone edge (lx = ly = 0)");
+      if (sgn(rx) == 0 && sgn(ry) == 0) return reject(why, who() + "zero right cone edge (rx = ry = 0)");
       if (sgn(mpq_class(lx * ry - ly * rx)) == 0 && sgn(mpq_class(lx * rx + ly * ry)) < 0)
-        return fail(why, who +
-                             "cone edges point in opposite directions (a half-angle of 90 degrees "
-                             "is not a friction cone)");
-      g.contacts[c] = Contact::with_cone(x, y, lx, ly, rx, ry);
+        return reject(why, who() +
+                               "cone edges point in opposite directions (a half-angle of 90 degrees "
+                               "is not a friction cone)");
+      ct.form = Contact::Form::Cone;
+      ct.nx = 0;
+      ct.ny = 0;
+      ct.mu = 0;
     } else {
-      const mpq_class &nx = v[base + 2], &ny = v[base + 3];
-      const mpq_class& mu = kind == Kind::Mus ? v[base + 4] : v.back();
-      if (sgn(nx) == 0 && sgn(ny) == 0) return fail(why, who + "zero normal (nx = ny = 0)");
-      if (sgn(mu) <= 0)
-        return fail(why, (kind == Kind::Mus ? who : std::string()) + "mu must be > 0, got " +
-                             format_rational(mu));
-      g.contacts[c] = Contact::with_normal(x, y, nx, ny, mu);
+      if (kind == Kind::Plain && c > 0) ct.mu = g.contacts[0].mu;
+      if (sgn(ct.nx) == 0 && sgn(ct.ny) == 0) return reject(why, who() + "zero normal (nx = ny = 0)");
+      if (sgn(ct.mu) <= 0)
+        return reject(why, (kind == Kind::Mus ? who() : std::string()) + "mu must be > 0, got " +
+                               format_rational(ct.mu));
+      ct.form = Contact::Form::Normal;
+      ct.lx = 0;
+      ct.ly = 0;
+      ct.rx = 0;
+      ct.ry = 0;
     }
   }
+  return true;
+}
+
+std::optional<Grasp> parse_line(std::string_view line, std::size_t column_base, std::string* why,
+                                bool* is_blank) {
+  std::optional<Grasp> g(std::in_place);
+  if (!parse_line_into(line, column_base, *g, why, is_blank)) g.reset();
   return g;
 }
 
@@ -129,6 +162,11 @@ std::optional<Grasp> parse_grasp_line(std::string_view line, std::string* why, b
     if (is_blank) *is_blank = false;
     return fail(why, "out of memory");
   }
+}
+
+bool parse_grasp_file_line(std::string_view line, std::size_t column_base, Grasp& out, std::string* why,
+                           bool* is_blank) {
+  return parse_line_into(line, column_base, out, why, is_blank);
 }
 
 ReadResult read_grasps(std::istream& in, const std::string& name) {

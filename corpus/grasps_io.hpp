@@ -69,6 +69,18 @@ ReadResult read_grasps_file(const std::string& path);
 std::optional<Grasp> parse_grasp_line(std::string_view line, std::string* why = nullptr,
                                       bool* is_blank = nullptr);
 
+// As parse_grasp_line, for a reader that splits the file itself
+// (corpus/stream_reader.hpp): `column_base` bytes (a byte order mark) were
+// cut off the line, so message columns are the file's; the grasp is parsed
+// into `out` in place, reusing its numbers' memory (a reader that keeps its
+// grasps from line to line allocates almost nothing), and on a good line it is
+// exactly the grasp parse_grasp_line gives. False for a blank or bad line (as
+// parse_grasp_line's nullopt; `out` is then unspecified). A std::bad_alloc
+// is the caller's to turn into "out of memory". Safe to call from several
+// threads at once on different grasps.
+bool parse_grasp_file_line(std::string_view line, std::size_t column_base, Grasp& out, std::string* why,
+                           bool* is_blank);
+
 // Writes one grasp as one line ending in '\n', every number lossless
 // (format_rational). The kind is the simplest that states the grasp: plain
 // when every contact is in normal form and all share one mu, else `mus` when

@@ -21,8 +21,8 @@ constexpr std::size_t kQuoteLimit = 40;  // bytes of a bad token shown in a mess
 
 // Tokens are separated by spaces and tabs only; everything from '#' on is a
 // comment, even directly after a token ("1#note" is the token "1").
-std::vector<Token> tokenize(std::string_view line, std::size_t column_base) {
-  std::vector<Token> tokens;
+void tokenize(std::string_view line, std::size_t column_base, std::vector<Token>& tokens) {
+  tokens.clear();
   std::size_t i = 0;
   const std::size_t end = std::min(line.find('#'), line.size());
   while (i < end) {
@@ -32,7 +32,6 @@ std::vector<Token> tokenize(std::string_view line, std::size_t column_base) {
     while (i < end && line[i] != ' ' && line[i] != '\t') ++i;
     tokens.push_back({line.substr(start, i - start), column_base + start + 1});
   }
-  return tokens;
 }
 
 }  // namespace
@@ -75,18 +74,26 @@ std::size_t first_invalid_utf8(std::string_view s) {
 
 std::optional<std::vector<Token>> split_line(std::string_view line, std::size_t column_base,
                                              std::string* why) {
+  std::optional<std::vector<Token>> tokens(std::in_place);
+  if (!split_line_into(line, column_base, *tokens, why)) tokens.reset();
+  return tokens;
+}
+
+bool split_line_into(std::string_view line, std::size_t column_base, std::vector<Token>& tokens,
+                     std::string* why) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // CRLF
   // Checked over the whole line, comment included: a NUL or a broken byte
   // means the file is not the text it claims to be.
   if (const std::size_t nul = line.find('\0'); nul != std::string_view::npos) {
     if (why) *why = "NUL byte at column " + std::to_string(column_base + nul + 1);
-    return std::nullopt;
+    return false;
   }
   if (const std::size_t bad = first_invalid_utf8(line); bad != std::string_view::npos) {
     if (why) *why = "invalid UTF-8 at column " + std::to_string(column_base + bad + 1);
-    return std::nullopt;
+    return false;
   }
-  return tokenize(line, column_base);
+  tokenize(line, column_base, tokens);
+  return true;
 }
 
 std::string quote(std::string_view token) {
@@ -148,23 +155,37 @@ bool parse_expected_verdict(const Token& t, std::size_t token_number, bool* verd
   return true;
 }
 
+std::size_t LineChunker::next(std::size_t max_lines, std::size_t max_bytes) {
+  first_ += count_;
+  count_ = 0;
+  std::size_t bytes = 0;
+  while (count_ < max_lines && bytes < max_bytes) {
+    if (lines_.size() == count_) lines_.emplace_back();
+    std::string& line = lines_[count_];
+    if (!std::getline(in_, line)) break;
+    if (first_ + count_ == 1 && std::string_view(line).substr(0, kByteOrderMark.size()) == kByteOrderMark)
+      bom_ = kByteOrderMark.size();
+    bytes += line.size() + 1;
+    ++count_;
+  }
+  bytes_ += bytes;
+  return count_;
+}
+
 std::size_t for_each_line(std::istream& in,
                           const std::function<void(std::size_t, std::string_view, std::size_t)>& on_line,
                           bool* read_error) {
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    std::string_view view(line);
-    std::size_t column_base = 0;
-    if (number == 1 && view.substr(0, kByteOrderMark.size()) == kByteOrderMark) {
-      view.remove_prefix(kByteOrderMark.size());
-      column_base = kByteOrderMark.size();
-    }
-    on_line(number, view, column_base);
-  }
-  if (read_error) *read_error = in.bad();
-  return number;
+  LineChunker lines(in);
+  while (lines.next(1)) on_line(lines.line_number(0), lines.line(0), lines.column_base(0));
+  if (read_error) *read_error = lines.read_error();
+  return lines.lines_read();
+}
+
+std::optional<ReadError> whole_stream_error(const std::string& name, bool read_error, std::size_t lines,
+                                            std::size_t grasp_and_bad_lines) {
+  if (read_error) return ReadError{name, 0, "read error after line " + std::to_string(lines)};
+  if (grasp_and_bad_lines == 0) return ReadError{name, 0, "no grasps"};
+  return std::nullopt;
 }
 
 void write_comment(std::ostream& out, const std::string& text) {

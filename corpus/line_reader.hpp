@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <istream>
@@ -52,6 +53,10 @@ struct Token {
 // line gives an empty vector.
 std::optional<std::vector<Token>> split_line(std::string_view line, std::size_t column_base,
                                              std::string* why);
+// As split_line, into `tokens` (cleared first; its capacity is reused, so a
+// parser that keeps one vector per thread allocates nothing per line).
+bool split_line_into(std::string_view line, std::size_t column_base, std::vector<Token>& tokens,
+                     std::string* why);
 
 // Offset of the first byte that does not start a well-formed UTF-8 sequence
 // (overlong forms, surrogates and code points above U+10FFFF are rejected),
@@ -82,14 +87,48 @@ std::string bad_number(std::size_t token_number, const std::string& field, const
 bool parse_expected_verdict(const Token& t, std::size_t token_number, bool* verdict,
                             std::string* why);
 
-// Calls on_line(number, line, column_base) for every line of `in` (1-based
-// numbers, the byte order mark removed from line 1, the trailing CR kept for
-// split_line). Returns the number of lines; *read_error tells whether the
-// stream failed (not just ended). getline grows its string as needed, so a
-// line of any length is read whole, in time linear in its length.
+// The lines of a stream in chunks, for readers that parse many lines at once
+// (in parallel: corpus/stream_reader.hpp). Line numbers are 1-based, the byte
+// order mark is removed from line 1 (column_base says how many bytes went),
+// the trailing CR is kept for split_line. getline grows its string as needed,
+// so a line of any length is read whole, in time linear in its length; the
+// strings of a chunk keep their capacity for the next one.
+class LineChunker {
+ public:
+  explicit LineChunker(std::istream& in) : in_(in) {}
+  // Reads the next lines: up to max_lines, fewer at the end of the stream or
+  // once the chunk holds max_bytes. Returns how many (0: the stream is done).
+  std::size_t next(std::size_t max_lines, std::size_t max_bytes = SIZE_MAX);
+  std::size_t size() const { return count_; }
+  std::size_t line_number(std::size_t i) const { return first_ + i; }
+  std::string_view line(std::size_t i) const {
+    return std::string_view(lines_[i]).substr(column_base(i));
+  }
+  std::size_t column_base(std::size_t i) const { return first_ + i == 1 ? bom_ : 0; }
+  std::size_t lines_read() const { return first_ + count_ - 1; }
+  std::uint64_t bytes_read() const { return bytes_; }  // newlines included
+  // Whether the stream failed (not just ended); meaningful once next() gave 0.
+  bool read_error() const { return in_.bad(); }
+
+ private:
+  std::istream& in_;
+  std::vector<std::string> lines_;
+  std::size_t first_ = 1, count_ = 0, bom_ = 0;
+  std::uint64_t bytes_ = 0;
+};
+
+// Calls on_line(number, line, column_base) for every line of `in`, as
+// LineChunker reads them. Returns the number of lines; *read_error tells
+// whether the stream failed (not just ended).
 std::size_t for_each_line(std::istream& in,
                           const std::function<void(std::size_t, std::string_view, std::size_t)>& on_line,
                           bool* read_error);
+
+// The one error about a whole stream a reader adds after its lines: the
+// stream failed ("read error after line N"), or it had no grasp line and no
+// bad line ("no grasps"); nullopt otherwise.
+std::optional<ReadError> whole_stream_error(const std::string& name, bool read_error, std::size_t lines,
+                                            std::size_t grasp_and_bad_lines);
 
 // Opens `path` for reading in binary (CRLF is the reader's business). False,
 // with a one-line reason in *why, for a missing file, a directory, no
@@ -132,10 +171,8 @@ Result read_lines(std::istream& in, const std::string& name, Parse parse) {
         }
       },
       &read_error);
-  if (read_error)
-    r.errors.push_back({name, 0, "read error after line " + std::to_string(lines)});
-  else if (r.entries.empty())
-    r.errors.push_back({name, 0, "no grasps"});
+  if (std::optional<ReadError> e = whole_stream_error(name, read_error, lines, r.entries.size()))
+    r.errors.push_back(std::move(*e));
   return r;
 }
 

@@ -3,6 +3,8 @@
 #include <gmp.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <numeric>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -11,11 +13,11 @@
 namespace fc {
 namespace {
 
-using Result = std::optional<mpq_class>;
-
-Result fail(std::string* why, std::string reason) {
+// The parsers below write the value into `out` and return true, or leave
+// `out` untouched and return false with the reason.
+bool fail(std::string* why, std::string reason) {
   if (why) *why = std::move(reason);
-  return std::nullopt;
+  return false;
 }
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -111,23 +113,125 @@ mpq_class scaled(const mpz_class& mantissa, unsigned long base, long scale) {
   return q;
 }
 
-// The body of a decimal or hexadecimal number: digits [. digits] [e|p exp].
-// `start` is where the digits begin in `whole` (after any sign and 0x).
-Result parse_positional(std::string_view whole, std::size_t start, bool hex, bool negative,
-                        std::string* why) {
-  auto digit = hex ? is_hex_digit : is_digit;
-  std::string digits;  // integer and fraction digits together
-  std::size_t i = start;
-  while (i < whole.size() && digit(whole[i])) digits += whole[i++];
-  std::size_t fraction_digits = 0;
-  if (i < whole.size() && whole[i] == '.') {
-    ++i;
-    while (i < whole.size() && digit(whole[i])) {
-      digits += whole[i++];
-      ++fraction_digits;
+// The digits of a number as the token spells them: the integer part and the
+// fraction part (either may be empty, not both), in base 10 or 16.
+struct DigitRun {
+  std::string_view integer, fraction;
+};
+
+int digit_value(char c) {
+  if (is_digit(c)) return c - '0';
+  return lower(c) - 'a' + 10;
+}
+
+// The machine-word path: a mantissa of at most 19 decimal or 16 hexadecimal
+// significant digits fits a uint64 (10^19 - 1 < 2^64 and 16^16 = 2^64), which
+// covers every double written as a hexfloat or as an integer, and most short
+// decimals. Leading zeros are dropped, and so are trailing ones (each moves
+// into the scale: D0 = D * base), so `0x1.8000p-1` and `1.50` take it too.
+// Returns false, and the caller takes the general path, for longer mantissas.
+bool small_mantissa(const DigitRun& d, unsigned base, std::uint64_t* mantissa, long* trailing_zeros) {
+  const int max_digits = base == 16 ? 16 : 19;
+  std::uint64_t m = 0;
+  int used = 0;       // significant digits in m so far
+  long pending = 0;   // zeros after the last nonzero digit, not yet in m
+  for (std::string_view part : {d.integer, d.fraction}) {
+    for (char c : part) {
+      const int v = digit_value(c);
+      if (v == 0) {
+        if (m != 0) ++pending;
+        continue;
+      }
+      if (used + pending + 1 > max_digits) return false;
+      for (; pending > 0; --pending, ++used) m *= base;
+      m = m * base + static_cast<unsigned>(v);
+      ++used;
     }
   }
-  if (digits.empty()) {
+  *mantissa = m;
+  *trailing_zeros = pending;
+  return true;
+}
+
+// +-m * 2^scale, canonical: the odd part of m over a power of two, or times one.
+// Both write into q's own limbs (a reused number allocates nothing).
+void dyadic_from_word(std::uint64_t m, long scale, bool negative, mpq_class& q) {
+  mpz_set_ui(q.get_den_mpz_t(), 1);
+  mpz_set_ui(q.get_num_mpz_t(), 0);
+  if (m == 0) return;
+  const int t = __builtin_ctzll(m);
+  m >>= t;
+  scale += t;
+  mpz_set_ui(q.get_num_mpz_t(), m);
+  if (negative) mpz_neg(q.get_num_mpz_t(), q.get_num_mpz_t());
+  if (scale > 0) mpz_mul_2exp(q.get_num_mpz_t(), q.get_num_mpz_t(), static_cast<mp_bitcnt_t>(scale));
+  if (scale < 0) mpz_mul_2exp(q.get_den_mpz_t(), q.get_den_mpz_t(), static_cast<mp_bitcnt_t>(-scale));
+}
+
+// +-m * 10^scale, canonical: for a negative scale the factors 2 and 5 that m
+// shares with 10^-scale = 2^a 5^a cancel, and what is left is coprime.
+void decimal_from_word(std::uint64_t m, long scale, bool negative, mpq_class& q) {
+  mpz_set_ui(q.get_den_mpz_t(), 1);
+  mpz_set_ui(q.get_num_mpz_t(), 0);
+  if (m == 0) return;
+  mpz_ptr num = q.get_num_mpz_t();
+  if (scale >= 0) {
+    if (scale == 0) {
+      mpz_set_ui(num, m);
+    } else {
+      mpz_ui_pow_ui(num, 10, static_cast<unsigned long>(scale));
+      mpz_mul_ui(num, num, m);
+    }
+  } else {
+    const unsigned long a = static_cast<unsigned long>(-scale);
+    const unsigned long twos = std::min<unsigned long>(static_cast<unsigned long>(__builtin_ctzll(m)), a);
+    m >>= twos;
+    unsigned long fives = 0;
+    while (fives < a && m % 5 == 0) {
+      m /= 5;
+      ++fives;
+    }
+    mpz_set_ui(num, m);
+    mpz_ptr den = q.get_den_mpz_t();
+    if (fives < a) mpz_ui_pow_ui(den, 5, a - fives);
+    if (twos < a) mpz_mul_2exp(den, den, a - twos);
+  }
+  if (negative) mpz_neg(num, num);
+}
+
+// The general path: all digits through GMP's string conversion, at any length.
+mpq_class positional_from_text(const DigitRun& d, bool hex, long exponent, bool negative) {
+  std::string digits;
+  digits.reserve(d.integer.size() + d.fraction.size());
+  digits.append(d.integer).append(d.fraction);
+  mpz_class mantissa;
+  mantissa.set_str(digits, hex ? 16 : 10);  // digits are validated, so this cannot fail
+  if (negative) mantissa = -mantissa;
+  // Each hex fraction digit is 4 bits; the scale stays far inside a long
+  // because both the digit count and the exponent are capped.
+  const long fraction_digits = static_cast<long>(d.fraction.size());
+  const long scale = hex ? exponent - 4 * fraction_digits : exponent - fraction_digits;
+  return scaled(mantissa, hex ? 2 : 10, scale);
+}
+
+// The body of a decimal or hexadecimal number: digits [. digits] [e|p exp].
+// `start` is where the digits begin in `whole` (after any sign and 0x).
+// Validation is one pass whatever the path; `word_path` only chooses how the
+// value is built, and both paths give the same canonical rational.
+bool parse_positional(std::string_view whole, std::size_t start, bool hex, bool negative, bool word_path,
+                      mpq_class& out, std::string* why) {
+  // A lambda, not a function pointer, so the digit test inlines in the scans.
+  auto digit = [hex](char c) { return hex ? is_hex_digit(c) : is_digit(c); };
+  std::size_t i = start;
+  while (i < whole.size() && digit(whole[i])) ++i;
+  DigitRun d;
+  d.integer = whole.substr(start, i - start);
+  if (i < whole.size() && whole[i] == '.') {
+    const std::size_t fraction_start = ++i;
+    while (i < whole.size() && digit(whole[i])) ++i;
+    d.fraction = whole.substr(fraction_start, i - fraction_start);
+  }
+  if (d.integer.empty() && d.fraction.empty()) {
     if (i == start && i < whole.size()) return fail(why, "not a number: " + unexpected(whole, i));
     return fail(why, hex ? "hexadecimal number has no digits" : "number has no digits");
   }
@@ -136,23 +240,35 @@ Result parse_positional(std::string_view whole, std::size_t start, bool hex, boo
   if (i < whole.size() && lower(whole[i]) == exponent_mark) {
     ++i;
     if (!read_exponent(whole, &i, hex ? kMaxBinaryExponent : kMaxDecimalExponent, &exponent, why))
-      return std::nullopt;
+      return false;
   }
   if (i != whole.size()) return fail(why, unexpected(whole, i));
 
-  mpz_class mantissa;
-  mantissa.set_str(digits, hex ? 16 : 10);  // digits are validated, so this cannot fail
-  if (negative) mantissa = -mantissa;
-  // Each hex fraction digit is 4 bits; the scale stays far inside a long
-  // because both the digit count and the exponent are capped.
-  const long scale =
-      hex ? exponent - 4 * static_cast<long>(fraction_digits) : exponent - static_cast<long>(fraction_digits);
-  return scaled(mantissa, hex ? 2 : 10, scale);
+  std::uint64_t m = 0;
+  long zeros = 0;
+  if (word_path && small_mantissa(d, hex ? 16 : 10, &m, &zeros)) {
+    const long fraction_digits = static_cast<long>(d.fraction.size());
+    if (hex) dyadic_from_word(m, exponent + 4 * (zeros - fraction_digits), negative, out);
+    else decimal_from_word(m, exponent + zeros - fraction_digits, negative, out);
+    return true;
+  }
+  out = positional_from_text(d, hex, exponent, negative);
+  return true;
+}
+
+// A run of decimal digits as a uint64, if it has at most 19 significant ones.
+std::optional<std::uint64_t> small_integer(std::string_view digits) {
+  std::size_t i = 0;
+  while (i < digits.size() && digits[i] == '0') ++i;
+  if (digits.size() - i > 19) return std::nullopt;
+  std::uint64_t v = 0;
+  for (; i < digits.size(); ++i) v = v * 10 + static_cast<unsigned>(digits[i] - '0');
+  return v;
 }
 
 // p/q with p and q decimal integers; the sign (if any) was taken off p already.
-Result parse_fraction(std::string_view whole, std::size_t start, std::size_t slash, bool negative,
-                      std::string* why) {
+bool parse_fraction(std::string_view whole, std::size_t start, std::size_t slash, bool negative,
+                    bool word_path, mpq_class& out, std::string* why) {
   const char* const integers_only = " (a fraction's numerator and denominator are integers)";
   if (slash == start) return fail(why, "fraction has no numerator");
   for (std::size_t i = start; i < slash; ++i)
@@ -163,18 +279,29 @@ Result parse_fraction(std::string_view whole, std::size_t start, std::size_t sla
   for (std::size_t i = slash + 1; i < whole.size(); ++i)
     if (!is_digit(whole[i])) return fail(why, unexpected(whole, i) + integers_only);
 
-  mpz_class num(std::string(whole.substr(start, slash - start)), 10);
-  mpz_class den(std::string(whole.substr(slash + 1)), 10);
+  const std::string_view num_text = whole.substr(start, slash - start), den_text = whole.substr(slash + 1);
+  if (word_path) {
+    const std::optional<std::uint64_t> p = small_integer(num_text), d = small_integer(den_text);
+    if (p && d) {
+      if (*d == 0) return fail(why, "zero denominator");
+      const std::uint64_t g = std::gcd(*p, *d);  // gcd(0, d) = d gives 0/1
+      mpz_set_ui(out.get_num_mpz_t(), *p / g);
+      mpz_set_ui(out.get_den_mpz_t(), *d / g);
+      if (negative) mpz_neg(out.get_num_mpz_t(), out.get_num_mpz_t());
+      return true;
+    }
+  }
+  mpz_class num(std::string(num_text), 10);
+  mpz_class den(std::string(den_text), 10);
   if (den == 0) return fail(why, "zero denominator");
   if (negative) num = -num;
   mpq_class q(num, den);
   q.canonicalize();  // -2/4 must equal -1/2 for every comparison downstream
-  return q;
+  out = std::move(q);
+  return true;
 }
 
-}  // namespace
-
-std::optional<mpq_class> parse_rational(std::string_view token, std::string* why) {
+bool parse_token(std::string_view token, bool word_path, mpq_class& out, std::string* why) {
   if (token.empty()) return fail(why, "empty token");
   if (token.size() > kMaxRationalTokenLength)
     return fail(why, "token too long (" + std::to_string(token.size()) +
@@ -197,10 +324,28 @@ std::optional<mpq_class> parse_rational(std::string_view token, std::string* why
   if (is_non_finite_word(body)) return fail(why, "not a finite number (NaN or infinity)");
 
   if (body.size() >= 2 && body[0] == '0' && lower(body[1]) == 'x')
-    return parse_positional(token, start + 2, /*hex=*/true, negative, why);
+    return parse_positional(token, start + 2, /*hex=*/true, negative, word_path, out, why);
   const std::size_t slash = token.find('/', start);
-  if (slash != std::string_view::npos) return parse_fraction(token, start, slash, negative, why);
-  return parse_positional(token, start, /*hex=*/false, negative, why);
+  if (slash != std::string_view::npos) return parse_fraction(token, start, slash, negative, word_path, out, why);
+  return parse_positional(token, start, /*hex=*/false, negative, word_path, out, why);
+}
+
+}  // namespace
+
+std::optional<mpq_class> parse_rational(std::string_view token, std::string* why) {
+  std::optional<mpq_class> q(std::in_place);
+  if (!parse_token(token, /*word_path=*/true, *q, why)) q.reset();
+  return q;
+}
+
+bool parse_rational_into(std::string_view token, mpq_class& out, std::string* why) {
+  return parse_token(token, /*word_path=*/true, out, why);
+}
+
+std::optional<mpq_class> parse_rational_general(std::string_view token, std::string* why) {
+  std::optional<mpq_class> q(std::in_place);
+  if (!parse_token(token, /*word_path=*/false, *q, why)) q.reset();
+  return q;
 }
 
 namespace {

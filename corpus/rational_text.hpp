@@ -31,7 +31,22 @@ inline constexpr long kMaxBinaryExponent = 400000;   // |p| in 0x1.8p-1
 // any case, a zero denominator, an exponent beyond the limits above
 // ("exponent out of range"), a token longer than kMaxRationalTokenLength.
 // Never throws on bad input and never builds an mpq from a NaN or infinity.
+// Mantissas of at most 19 decimal or 16 hexadecimal significant digits (every
+// double as a hexfloat, every integer below 10^19, most short decimals and
+// fractions) are built from a machine word with a few mpz calls, without
+// GMP's string conversion; longer ones go through it. The value is the same
+// canonical rational either way.
 std::optional<mpq_class> parse_rational(std::string_view token, std::string* why = nullptr);
+
+// As parse_rational, into `out`, whose limbs are reused: a reader that
+// parses line after line into the same numbers stops allocating once they
+// are large enough. A rejected token leaves `out` as it was.
+bool parse_rational_into(std::string_view token, mpq_class& out, std::string* why = nullptr);
+
+// The same parser with every value built through GMP's string conversion:
+// the reference the machine-word path is tested against (same acceptance,
+// same reasons, same values). Slower; not for readers.
+std::optional<mpq_class> parse_rational_general(std::string_view token, std::string* why = nullptr);
 
 // Lossless text that parse_rational reads back to the same value:
 //   an integer                        as a decimal integer      (-3, 0)

@@ -25,3 +25,6 @@ add_subdirectory(layers)
 add_test(NAME house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_test.sh ${CMAKE_SOURCE_DIR})
 # The 3D commands end to end: classify3d, corpus gen3d, bench3d.
 add_test(NAME cli3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_test.sh $<TARGET_FILE:fcstudy>)
+# classify and classify3d on large files: all-or-nothing and --keep-going
+# hold across the streaming reader's chunks.
+add_test(NAME cli_stream COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_stream_test.sh $<TARGET_FILE:fcstudy>)

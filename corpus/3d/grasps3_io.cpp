@@ -71,7 +71,11 @@ bool parse_numbers(const std::vector<Token>& tokens, std::size_t first, std::siz
   return true;
 }
 
-Vec3Q vec(const std::vector<mpq_class>& v, std::size_t at) { return {v[at], v[at + 1], v[at + 2]}; }
+// The values move into the grasp, each being used once (mu, shared, is not
+// taken this way): the reader's cost is mostly allocation.
+Vec3Q take_vec(std::vector<mpq_class>& v, std::size_t at) {
+  return {std::move(v[at]), std::move(v[at + 1]), std::move(v[at + 2])};
+}
 
 std::optional<Grasp3> parse_line(std::string_view line, std::size_t column_base, std::string* why,
                                  bool* is_blank) {
@@ -131,7 +135,7 @@ std::optional<Grasp3> parse_line(std::string_view line, std::size_t column_base,
       std::vector<Vec3Q> edges;
       edges.reserve(k);
       for (std::size_t e = 0; e < k; ++e) {
-        edges.push_back(vec(v, base + 3 + 3 * e));
+        edges.push_back(take_vec(v, base + 3 + 3 * e));
         if (is_zero(edges.back())) {
           const std::string name = "e" + std::to_string(c + 1) + "." + std::to_string(e + 1);
           return fail(why, who + "zero edge " + std::to_string(e + 1) + " (" + name + "x = " + name +
@@ -142,13 +146,13 @@ std::optional<Grasp3> parse_line(std::string_view line, std::size_t column_base,
         return fail(why, who +
                              "edges not inside an open half-space (a nonnegative combination of them "
                              "is zero: not a pointed cone)");
-      g.contacts[c] = Contact3::polyhedral(vec(v, base), std::move(edges));
+      g.contacts[c] = Contact3::polyhedral(take_vec(v, base), std::move(edges));
     } else {
       const std::size_t base = c * 6;
-      Vec3Q n = vec(v, base + 3);
+      Vec3Q n = take_vec(v, base + 3);
       if (is_zero(n)) return fail(why, who + "zero normal (nx = ny = nz = 0)");
       if (sgn(v.back()) <= 0) return fail(why, "mu must be > 0, got " + format_rational(v.back()));
-      g.contacts[c] = Contact3::circular(vec(v, base), std::move(n), v.back());
+      g.contacts[c] = Contact3::circular(take_vec(v, base), std::move(n), v.back());
     }
   }
   return g;
@@ -213,6 +217,14 @@ std::optional<Grasp3> parse_grasp3_line(std::string_view line, std::string* why,
     if (is_blank) *is_blank = false;
     return fail(why, "out of memory");
   }
+}
+
+bool parse_grasp3_file_line(std::string_view line, std::size_t column_base, Grasp3& out, std::string* why,
+                            bool* is_blank) {
+  std::optional<Grasp3> g = parse_line(line, column_base, why, is_blank);
+  if (!g) return false;
+  out = std::move(*g);
+  return true;
 }
 
 ReadResult3 read_grasps3(std::istream& in, const std::string& name) {

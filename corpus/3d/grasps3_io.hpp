@@ -69,6 +69,15 @@ ReadResult3 read_grasps3_file(const std::string& path);
 std::optional<Grasp3> parse_grasp3_line(std::string_view line, std::string* why = nullptr,
                                         bool* is_blank = nullptr);
 
+// As parse_grasp3_line, for a reader that splits the file itself
+// (corpus/stream_reader.hpp): `column_base` bytes (a byte order mark) were
+// cut off the line, so message columns are the file's; a good line's grasp
+// is moved into `out`. False for a blank or bad line (as parse_grasp3_line's
+// nullopt; `out` is then unchanged). A std::bad_alloc is the caller's to turn
+// into "out of memory". Safe to call from several threads at once.
+bool parse_grasp3_file_line(std::string_view line, std::size_t column_base, Grasp3& out, std::string* why,
+                            bool* is_blank);
+
 // Writes one grasp as one line ending in '\n', every number lossless
 // (format_rational):
 //   - every contact circular with one shared mu: a circular line;
