@@ -321,7 +321,9 @@ bool parse_token(std::string_view token, bool word_path, mpq_class& out, std::st
   }
   if (start == token.size()) return fail(why, "sign without digits");
   const std::string_view body = token.substr(start);
-  if (is_non_finite_word(body)) return fail(why, "not a finite number (NaN or infinity)");
+  // Only a letter can start a non-finite spelling; numbers skip the five compares.
+  const bool letter = (lower(body[0]) >= 'a' && lower(body[0]) <= 'z');
+  if (letter && is_non_finite_word(body)) return fail(why, "not a finite number (NaN or infinity)");
 
   if (body.size() >= 2 && body[0] == '0' && lower(body[1]) == 'x')
     return parse_positional(token, start + 2, /*hex=*/true, negative, word_path, out, why);

@@ -52,7 +52,7 @@ Streamed<G> stream_text(const std::string& text, Parse parse, const fc::StreamOp
   s.summary = fc::stream_lines<G>(
       in, "t", parse, [&](fc::LineOutcome<G>& o) { s.lines.push_back(o); },
       [&](const fc::StreamSummary&) { ++chunks; }, options);
-  CHECK(chunks >= 1);
+  CHECK((chunks >= 1) == (s.summary.lines > 0));  // progress is told after each chunk
   return s;
 }
 
