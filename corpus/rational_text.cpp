@@ -3,6 +3,7 @@
 #include <gmp.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <numeric>
 #include <cstdio>
@@ -20,11 +21,21 @@ bool fail(std::string* why, std::string reason) {
   return false;
 }
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+// The value of every byte as a digit: 0-15 for 0-9, a-f, A-F; 255 for any
+// other. One lookup per character in the scans, which dominate the reader.
+constexpr std::array<unsigned char, 256> kDigitValue = [] {
+  std::array<unsigned char, 256> t{};
+  for (int i = 0; i < 256; ++i) t[i] = 255;
+  for (int i = 0; i < 10; ++i) t['0' + i] = static_cast<unsigned char>(i);
+  for (int i = 0; i < 6; ++i) t['a' + i] = t['A' + i] = static_cast<unsigned char>(10 + i);
+  return t;
+}();
 
-bool is_hex_digit(char c) {
-  return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
-}
+int digit_value(char c) { return kDigitValue[static_cast<unsigned char>(c)]; }
+
+bool is_digit(char c) { return digit_value(c) < 10; }
+
+bool is_hex_digit(char c) { return digit_value(c) < 16; }
 
 char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
@@ -118,11 +129,6 @@ mpq_class scaled(const mpz_class& mantissa, unsigned long base, long scale) {
 struct DigitRun {
   std::string_view integer, fraction;
 };
-
-int digit_value(char c) {
-  if (is_digit(c)) return c - '0';
-  return lower(c) - 'a' + 10;
-}
 
 // The machine-word path: a mantissa of at most 19 decimal or 16 hexadecimal
 // significant digits fits a uint64 (10^19 - 1 < 2^64 and 16^16 = 2^64), which
@@ -220,8 +226,8 @@ mpq_class positional_from_text(const DigitRun& d, bool hex, long exponent, bool 
 // value is built, and both paths give the same canonical rational.
 bool parse_positional(std::string_view whole, std::size_t start, bool hex, bool negative, bool word_path,
                       mpq_class& out, std::string* why) {
-  // A lambda, not a function pointer, so the digit test inlines in the scans.
-  auto digit = [hex](char c) { return hex ? is_hex_digit(c) : is_digit(c); };
+  const int base = hex ? 16 : 10;
+  auto digit = [base](char c) { return digit_value(c) < base; };
   std::size_t i = start;
   while (i < whole.size() && digit(whole[i])) ++i;
   DigitRun d;
