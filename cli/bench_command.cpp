@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/bench_contacts.hpp"
 #include "cli/bench_table.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
@@ -42,10 +43,20 @@ constexpr std::size_t kMaxGrasps = 100000000;
 struct Options {
   std::size_t n = 1000000, slow_n = 20000;
   std::uint64_t seed = 1;
-  std::string json_path, csv_path;
+  std::string json_path, csv_path, svg_path;
+  std::vector<std::size_t> contacts;  // the N-contact benchmark when given
 };
 
 int run_bench(const Options& o) {
+  if (!o.contacts.empty()) {
+    BenchContactsOptions c;
+    c.contacts = o.contacts;
+    c.seed = o.seed;
+    c.json_path = o.json_path;
+    c.csv_path = o.csv_path;
+    c.svg_path = o.svg_path;
+    return run_bench_contacts(c);
+  }
   const std::size_t n = o.n;
   const std::uint64_t seed = o.seed;
   const std::size_t slow_n = std::min(o.slow_n, n);
@@ -147,6 +158,10 @@ void add_bench_command(CommandLine& cli) {
   add_seed(*app, o->seed, "seed of the grasps");
   add_path(*app, "--json", o->json_path, "FILE", "also write the rows as JSON to FILE (default: no JSON file)");
   add_path(*app, "--csv", o->csv_path, "FILE", "also write the rows as CSV to FILE (default: no CSV file)");
+  add_integer_list(*app, "--contacts", o->contacts, 1, 100000,
+                   "instead: the N-contact benchmark (ns-n, hull-exact, qhull, lp) for\n"
+                   "each N listed, e.g. 3,4,8,16,32,64,128,256,512,1024,2048,4096");
+  add_path(*app, "--svg", o->svg_path, "FILE", "with --contacts: a log-log plot of time against N to FILE");
   cli.on_run(app, [o] { return run_bench(*o); });
 }
 

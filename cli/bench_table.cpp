@@ -21,7 +21,16 @@ std::string text(double x) {
   return s.str();
 }
 
-double base_of(const std::vector<BenchRow>& rows) { return rows.empty() ? 1.0 : rows.front().ns_per_test; }
+// The row a row's ratio is to: the first one of the same grasp size.
+double base_of(const std::vector<BenchRow>& rows, const BenchRow& r) {
+  for (const BenchRow& b : rows)
+    if (b.contacts == r.contacts) return b.ns_per_test;
+  return 1.0;
+}
+
+bool any_contacts(const std::vector<BenchRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(), [](const BenchRow& r) { return r.contacts != 0; });
+}
 
 void write_text(const std::string& path, const std::string& content) {
   std::ofstream f(path, std::ios::binary);
@@ -34,7 +43,7 @@ void write_text(const std::string& path, const std::string& content) {
 BenchRow time_row(const std::string& kernel, const std::string& precision, std::size_t n, int passes,
                   const std::function<std::size_t()>& body) {
   const Timing t = best_of(passes, body);
-  BenchRow r{kernel, precision, n, 0, static_cast<std::size_t>(t.result), 0};
+  BenchRow r{kernel, precision, n, 0, static_cast<std::size_t>(t.result), 0, 0};
   r.ns_per_test = n ? t.best_seconds * 1e9 / static_cast<double>(n) : 0;
   return r;
 }
@@ -52,7 +61,6 @@ BenchRow time_row_within(const std::string& kernel, const std::string& precision
 }
 
 void print_bench_table(const std::vector<BenchRow>& rows, const std::function<double(const BenchRow&)>& paper) {
-  const double base = base_of(rows);
   std::printf("%-11s %-9s %9s %12s %12s %10s %10s\n", "kernel", "precision", "grasps", "ns/test", "x NS double",
               "paper", "fallbacks");
   for (const BenchRow& r : rows) {
@@ -60,7 +68,7 @@ void print_bench_table(const std::vector<BenchRow>& rows, const std::function<do
     char paper_text[32] = "-";
     if (p > 0) std::snprintf(paper_text, sizeof paper_text, "%.2f", p);
     std::printf("%-11s %-9s %9zu %12.1f %12.2f %10s %10llu\n", r.kernel.c_str(), r.precision.c_str(), r.grasps,
-                r.ns_per_test, r.ns_per_test / base, paper_text, static_cast<unsigned long long>(r.fallbacks));
+                r.ns_per_test, r.ns_per_test / base_of(rows, r), paper_text, static_cast<unsigned long long>(r.fallbacks));
   }
   std::printf("\nforce-closure verdicts: ");
   for (const BenchRow& r : rows)
@@ -69,31 +77,40 @@ void print_bench_table(const std::vector<BenchRow>& rows, const std::function<do
 }
 
 void write_bench_csv(const std::string& path, const std::vector<BenchRow>& rows) {
-  const double base = base_of(rows);
+  const bool sized = any_contacts(rows);
   std::ostringstream f;
-  write_csv_row(f,
-                {"kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure", "fallbacks"});
-  for (const BenchRow& r : rows)
-    write_csv_row(f, {r.kernel, r.precision, std::to_string(r.grasps), text(r.ns_per_test), text(r.ns_per_test / base),
-                      std::to_string(r.force_closure), std::to_string(r.fallbacks)});
+  std::vector<std::string> head{"kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure",
+                                "fallbacks"};
+  if (sized) head.insert(head.begin(), "contacts");
+  write_csv_row(f, head);
+  for (const BenchRow& r : rows) {
+    std::vector<std::string> row{r.kernel, r.precision, std::to_string(r.grasps), text(r.ns_per_test),
+                                 text(r.ns_per_test / base_of(rows, r)), std::to_string(r.force_closure),
+                                 std::to_string(r.fallbacks)};
+    if (sized) row.insert(row.begin(), std::to_string(r.contacts));
+    write_csv_row(f, row);
+  }
   write_text(path, f.str());
 }
 
 void write_bench_json(const std::string& path, const std::vector<BenchRow>& rows, std::size_t grasps,
                       std::uint64_t seed) {
-  const double base = base_of(rows);
+  const bool sized = any_contacts(rows);
   Json out;
   out["grasps"] = grasps;
   out["seed"] = seed;
   out["rows"] = Json::array();
-  for (const BenchRow& r : rows)
-    out["rows"].push_back({{"kernel", r.kernel},
-                           {"precision", r.precision},
-                           {"grasps", r.grasps},
-                           {"ns_per_test", r.ns_per_test},
-                           {"ratio_to_ns_double", r.ns_per_test / base},
-                           {"force_closure", r.force_closure},
-                           {"fallbacks", r.fallbacks}});
+  for (const BenchRow& r : rows) {
+    Json row = {{"kernel", r.kernel},
+                {"precision", r.precision},
+                {"grasps", r.grasps},
+                {"ns_per_test", r.ns_per_test},
+                {"ratio_to_ns_double", r.ns_per_test / base_of(rows, r)},
+                {"force_closure", r.force_closure},
+                {"fallbacks", r.fallbacks}};
+    if (sized) row["contacts"] = r.contacts;
+    out["rows"].push_back(row);
+  }
   write_text(path, json_text(out));
 }
 

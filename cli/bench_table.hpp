@@ -18,6 +18,10 @@ struct BenchRow {
   double ns_per_test = 0;
   std::size_t force_closure = 0;
   std::uint64_t fallbacks = 0;
+  // The N-contact benchmark's grasp size (0: the three-contact benchmark).
+  // Ratios are to the first row of the same size; the CSV and JSON carry a
+  // `contacts` column when some row has one.
+  std::size_t contacts = 0;
 };
 
 // Best of `passes` runs of body(), which tests `n` grasps and returns how

@@ -65,7 +65,7 @@ void add_classify_command(CommandLine& cli) {
   CLI::App* app = cli.add_command(
       cli.root(), "classify", "one verdict a grasp line: 1 force closure, 0 not, ? undecided", kDescription, kFooter);
   auto o = std::make_shared<Options>();
-  add_kernel(*app, "--kernel", o->kernel, "force-closure test (default ns; `fcstudy kernels` lists them)");
+  add_any_kernel(*app, "--kernel", o->kernel, "force-closure test (default ns; `fcstudy kernels` lists them)");
   add_precision(*app, "--precision", o->precision,
                 "double | interval | exact | filtered | mpfr:BITS (default filtered:\n"
                 "exact verdicts, interval-style filter first)");

@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,13 +50,24 @@ int classify_files(const ClassifyRun& run, const std::vector<std::string>& files
   Progress progress(run.me, total);
   std::string out;
   std::uint64_t done = 0;
-  for (const Result& r : inputs) {
+  for (std::size_t f = 0; f < inputs.size(); ++f) {
+    const Result& r = inputs[f];
     for (const ReadEntry& e : r.entries) {
       if (!e.is_grasp) {
         out += "!\n";
         continue;
       }
-      out += verdict_char(classifier.classify(r.grasps[e.index].grasp));
+      Verdict v;
+      try {
+        v = classifier.classify(r.grasps[e.index].grasp);
+      } catch (const std::invalid_argument& refused) {  // a line kind the kernel does not take
+        std::fwrite(out.data(), 1, out.size(), stdout);
+        std::fflush(stdout);
+        std::fprintf(stderr, "%s:%zu: %s\n", files[f] == "-" ? "<stdin>" : files[f].c_str(), e.line_number,
+                     refused.what());
+        return kExitBadInput;
+      }
+      out += verdict_char(v);
       out += '\n';
       if ((++done & 0x3fff) == 0) progress.update(done);
       if (out.size() > (1u << 16)) {

@@ -19,6 +19,7 @@
 #include "cli/progress.hpp"
 #include "corpus/degenerate_corpus.hpp"
 #include "corpus/grasps_io.hpp"
+#include "corpus/n/n_families.hpp"
 #include "corpus/rational_text.hpp"
 #include "corpus/test_objects.hpp"
 #include "kernels/registry.hpp"
@@ -143,6 +144,24 @@ int triples_command(const SampleArgs& s) {
     write_grasp_line(*out.out, g);
     if ((++done & 0xfff) == 0) progress.update(done);
   });
+  for (const std::string& name : g.n_families) {
+    const NFamily f = *parse_n_family(name, nullptr);
+    *out.out << "# fcstudy corpus gen: N-contact family " << name << ", N " << g.contacts[0] << ".." << g.contacts[1]
+             << ", seed " << seed << ", grasps 0.." << n - 1
+             << (expected ? ", expected verdict from hull-exact" : "") << '\n';
+    for (std::uint64_t i = 0; i < n; ++i) {
+      Grasp grasp;
+      NGrasp many = n_family_grasp(f, seed, i, g.contacts[0], g.contacts[1]);
+      grasp.many = std::make_shared<const NGrasp>(std::move(many));
+      if (reference) {
+        NGrasp stated = *grasp.many;
+        stated.expected = reference->classify(grasp) == Verdict::ForceClosure;
+        grasp.many = std::make_shared<const NGrasp>(std::move(stated));
+      }
+      write_grasp_line(*out.out, grasp);
+      if ((++done & 0xff) == 0) progress.update(done);
+    }
+  }
   progress.update(total);
   progress.finish();
   return out.finish(me) ? kExitOk : kExitFailure;
@@ -156,6 +175,8 @@ int families_command() {
 
 struct GenArgs {
   std::vector<FamilySpec> families;
+  std::vector<std::string> n_families;      // N-contact families (corpus/n/n_families.hpp)
+  std::vector<std::size_t> contacts{3, 64};  // their N range, lo,hi
   std::uint64_t n = 1000, seed = 1;
   bool expected = false;
   std::string output;  // "" or "-" = stdout
@@ -170,7 +191,22 @@ int gen_command(const GenArgs& g) {
   if (expected) reference = std::make_unique<Classifier>("hull-exact", PrecisionChoice{PrecisionChoice::Kind::Exact});
   OutputFile out;
   if (!out.open(g.output, me)) return kExitFailure;
-  const std::uint64_t total = n * families.size();
+  if (families.empty() && g.n_families.empty()) {
+    std::fprintf(stderr, "%s: name --family or --n-family\n", me);
+    return kExitBadInput;
+  }
+  if (g.contacts.size() != 2 || g.contacts[0] > g.contacts[1]) {
+    std::fprintf(stderr, "%s: --contacts takes LO,HI with LO <= HI\n", me);
+    return kExitBadInput;
+  }
+  for (const std::string& name : g.n_families) {
+    std::string why;
+    if (!parse_n_family(name, &why)) {
+      std::fprintf(stderr, "%s: %s\n", me, why.c_str());
+      return kExitBadInput;
+    }
+  }
+  const std::uint64_t total = n * (families.size() + g.n_families.size());
   Progress progress("corpus gen", total);
   std::uint64_t done = 0;
   for (const FamilySpec& f : families) {
@@ -179,6 +215,24 @@ int gen_command(const GenArgs& g) {
     for (std::uint64_t i = 0; i < n; ++i) {
       Grasp grasp = corpus_grasp(f, seed, i);
       if (reference) grasp.expected = reference->classify(grasp) == Verdict::ForceClosure;
+      write_grasp_line(*out.out, grasp);
+      if ((++done & 0xff) == 0) progress.update(done);
+    }
+  }
+  for (const std::string& name : g.n_families) {
+    const NFamily f = *parse_n_family(name, nullptr);
+    *out.out << "# fcstudy corpus gen: N-contact family " << name << ", N " << g.contacts[0] << ".." << g.contacts[1]
+             << ", seed " << seed << ", grasps 0.." << n - 1
+             << (expected ? ", expected verdict from hull-exact" : "") << '\n';
+    for (std::uint64_t i = 0; i < n; ++i) {
+      Grasp grasp;
+      NGrasp many = n_family_grasp(f, seed, i, g.contacts[0], g.contacts[1]);
+      grasp.many = std::make_shared<const NGrasp>(std::move(many));
+      if (reference) {
+        NGrasp stated = *grasp.many;
+        stated.expected = reference->classify(grasp) == Verdict::ForceClosure;
+        grasp.many = std::make_shared<const NGrasp>(std::move(stated));
+      }
       write_grasp_line(*out.out, grasp);
       if ((++done & 0xff) == 0) progress.update(done);
     }
@@ -216,8 +270,13 @@ void add_corpus_command(CommandLine& cli) {
   CLI::App* gen = cli.add_command(*corpus, "gen", "n grasps of a family (exact by construction) as a .grasps file",
                                   kGenDescription, kGenFooter);
   auto g = std::make_shared<GenArgs>();
-  add_family_list(*gen, "--family", g->families, "families, comma-separated, `all` for every one (required)")
-      ->required();
+  add_family_list(*gen, "--family", g->families, "families, comma-separated, `all` for every one");
+  gen->add_option("--n-family", g->n_families,
+                  "N-contact families as `n` lines: n-generic, n-line, n-zero-torque,\n"
+                  "n-repeated, n-boundary, n-scaled (comma-separated)")
+      ->delimiter(',')
+      ->type_name("LIST");
+  add_integer_list(*gen, "--contacts", g->contacts, 1, 100000, "LO,HI: the N range of --n-family (default 3,64)");
   add_integer(*gen, "--n", g->n, 1, 100000000, "grasps a family, 1 to 100000000 (default 1000)");
   add_seed(*gen, g->seed, "corpus seed");
   gen->add_flag("--expected", g->expected,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "corpus/rational_text.hpp"
+#include "kernels/n/registry_n.hpp"
 
 namespace fc::cli {
 
@@ -84,6 +85,30 @@ CLI::Option* add_kernel(CLI::App& app, const std::string& names, std::string& in
   return add_value(app, names, "NAME", help, [&into](const std::string& text) {
     if (!find_kernel(text)) return kernel_refusal(text);
     into = text;
+    return std::string();
+  });
+}
+
+CLI::Option* add_any_kernel(CLI::App& app, const std::string& names, std::string& into, const std::string& help) {
+  return add_value(app, names, "NAME", help, [&into](const std::string& text) {
+    if (!find_kernel(text) && !find_n_kernel(text))
+      return "unknown kernel " + quoted(text) + " (known: " + kernel_names() +
+             "; for any number of contacts: " + names_of(n_kernel_catalog()) + ")";
+    into = text;
+    return std::string();
+  });
+}
+
+CLI::Option* add_integer_list(CLI::App& app, const std::string& names, std::vector<std::size_t>& into,
+                              std::uint64_t lo, std::uint64_t hi, const std::string& help) {
+  return add_value(app, names, "LIST", help, [&into, lo, hi](const std::string& text) {
+    std::vector<std::size_t> list;
+    for (const std::string& item : split_commas(text)) {
+      const auto v = parse_integer(item, lo, hi);
+      if (!v) return integer_refusal(item, lo, hi);
+      list.push_back(static_cast<std::size_t>(*v));
+    }
+    into = std::move(list);
     return std::string();
   });
 }

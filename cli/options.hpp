@@ -72,6 +72,9 @@ CLI::Option* add_path(CLI::App& app, const std::string& names, std::string& into
                       const std::string& help);
 // A kernel name from the catalogue, exactly as `fcstudy kernels` prints it.
 CLI::Option* add_kernel(CLI::App& app, const std::string& names, std::string& into, const std::string& help);
+// The same, or a kernel of the N-contact catalogue (kernels/n/registry_n.hpp):
+// for commands that classify every line kind.
+CLI::Option* add_any_kernel(CLI::App& app, const std::string& names, std::string& into, const std::string& help);
 // A comma-separated list of catalogue kernel names.
 CLI::Option* add_kernel_list(CLI::App& app, const std::string& names, std::vector<std::string>& into,
                              const std::string& help);
@@ -87,6 +90,10 @@ CLI::Option* add_positive_rational_list(CLI::App& app, const std::string& names,
                                         const std::string& help);
 // A finite number > 0 (read as an exact rational, then rounded to double).
 CLI::Option* add_positive_double(CLI::App& app, const std::string& names, double& into, const std::string& help);
+
+// A comma-separated list of integers, each from lo to hi ("3,4,8").
+CLI::Option* add_integer_list(CLI::App& app, const std::string& names, std::vector<std::size_t>& into,
+                              std::uint64_t lo, std::uint64_t hi, const std::string& help);
 
 // "a,b,c" -> {"a", "b", "c"}; "" -> {""}.
 std::vector<std::string> split_commas(std::string_view text);

@@ -7,9 +7,12 @@
 #include <gmpxx.h>
 
 #include <array>
+#include <memory>
 #include <optional>
 
 namespace fc {
+
+struct NGrasp;  // corpus/n/n_grasp.hpp
 
 struct Contact {
   // How the friction cone is given: by an inward normal and a friction
@@ -41,6 +44,10 @@ struct Grasp {
   std::array<Contact, 3> contacts;
   // The exact verdict a regression corpus line states (its 14th token).
   std::optional<bool> expected;
+  // Set for an `n` line (any number of contacts, corpus/n/n_grasp.hpp): the
+  // grasp is *many and `contacts` above is unused. Three-contact kernels
+  // refuse such a grasp; the N-contact ones (kernels/n/) take both kinds.
+  std::shared_ptr<const NGrasp> many;
 };
 
 }  // namespace fc

@@ -4,6 +4,7 @@
 #include <new>
 #include <ostream>
 
+#include "corpus/n/n_grasp_line.hpp"
 #include "corpus/rational_text.hpp"
 
 namespace fc {
@@ -48,12 +49,20 @@ std::optional<Grasp> parse_line(std::string_view line, std::size_t column_base, 
     return std::nullopt;
   }
 
+  if (tokens[0].text == "n") {  // any number of contacts: corpus/n/n_grasp_line.hpp
+    std::optional<NGrasp> n = parse_n_grasp_tokens(tokens, why);
+    if (!n) return std::nullopt;
+    Grasp g;
+    g.expected = n->expected;
+    g.many = std::make_shared<const NGrasp>(std::move(*n));
+    return g;
+  }
   Kind kind = Kind::Plain;
   if (tokens[0].text == "mus") kind = Kind::Mus;
   else if (tokens[0].text == "cone") kind = Kind::Cone;
   else if (line_reader::is_unknown_keyword(tokens[0].text))
     return fail(why, "unknown line kind " + quote(tokens[0].text) +
-                         " (a line starts with a number, 'mus' or 'cone')");
+                         " (a line starts with a number, 'mus', 'cone' or 'n')");
   const KindInfo& k = info(kind);
   const std::size_t first = k.keyword ? 1 : 0;
   const std::size_t values = 3 * k.per_contact.size() + (k.shared_mu ? 1 : 0);
@@ -144,6 +153,7 @@ ReadResult read_grasps_file(const std::string& path) {
 }
 
 void write_grasp_line(std::ostream& out, const Grasp& g) {
+  if (g.many) return write_n_grasp_line(out, *g.many);
   bool all_normal = true;
   for (const Contact& c : g.contacts) all_normal = all_normal && c.form == Contact::Form::Normal;
   const bool shared_mu = all_normal && g.contacts[0].mu == g.contacts[1].mu &&

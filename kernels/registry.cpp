@@ -9,6 +9,7 @@
 #include "kernels/gjk/gjk.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/liu/liu.hpp"
+#include "kernels/n/registry_n.hpp"
 #include "kernels/llc/llc.hpp"
 #include "kernels/ns/ns.hpp"
 #include "kernels/qhull.hpp"
@@ -231,14 +232,30 @@ std::string precision_list(const KernelInfo& k) {
 }
 
 Classifier::Classifier(std::string_view kernel, const PrecisionChoice& precision, const KernelOptions& options)
-    : info_(&checked_kernel(kernel_catalog(), kernel, precision, "kernel")), precision_(precision) {
+    : info_(nullptr), precision_(precision) {
+  const KernelInfo* three = find_kernel(kernel);
+  const KernelInfo* many = find_n_kernel(kernel);
+  if (!three && !many)
+    throw std::invalid_argument("unknown kernel '" + std::string(kernel) + "' (known: " + kernel_names() +
+                                "; for any number of contacts: " + names_of(n_kernel_catalog()) + ")");
   if (!(options.zc_epsilon > 0))
     throw std::invalid_argument("epsilon must be a positive number");
-  run_ = find_entry_in(entries(), kernel)->bind(precision, options);
+  if (many && runs_in(*many, precision.kind)) run_n_ = bind_n_kernel(kernel, precision);
+  if (three) {
+    info_ = &checked_kernel(kernel_catalog(), kernel, precision, "kernel");
+    run_ = find_entry_in(entries(), kernel)->bind(precision, options);
+  } else {
+    // An N-contact kernel takes a three-contact line as a grasp of N = 3.
+    info_ = &checked_kernel(n_kernel_catalog(), kernel, precision, "kernel");
+    run_ = [n = run_n_](const Grasp& g, ClassifyStats& s) { return n(n_grasp_of(g), s); };
+  }
 }
 
 Verdict Classifier::classify(const Grasp& g) {
-  const Verdict v = run_(g, stats_);
+  if (g.many && !run_n_)
+    throw std::invalid_argument("kernel '" + info_->name + "' takes three-contact lines only; an 'n' line needs " +
+                                names_of(n_kernel_catalog()));
+  const Verdict v = g.many ? run_n_(*g.many, stats_) : run_(g, stats_);
   ++stats_.grasps;
   stats_.force_closure += v == Verdict::ForceClosure;
   stats_.undecided += v == Verdict::Undecided;

@@ -74,8 +74,13 @@ struct KernelOptions {
 class Classifier {
  public:
   // Throws std::invalid_argument, with a message naming what is wrong and what
-  // is allowed, for an unknown kernel or a precision the kernel refuses.
+  // is allowed, for an unknown kernel or a precision the kernel refuses. The
+  // kernel may be a three-contact one (this catalogue) or an N-contact one
+  // (kernels/n/registry_n.hpp); a name in both (hull-exact, qhull) runs the
+  // matching one on each line kind.
   Classifier(std::string_view kernel, const PrecisionChoice& precision, const KernelOptions& options = {});
+  // Throws std::invalid_argument for an N-contact grasp (Grasp::many) when
+  // the kernel takes three contacts only.
   Verdict classify(const Grasp& g);
   const ClassifyStats& stats() const { return stats_; }
   const KernelInfo& kernel() const { return *info_; }
@@ -86,6 +91,7 @@ class Classifier {
   PrecisionChoice precision_;
   ClassifyStats stats_;
   std::function<Verdict(const Grasp&, ClassifyStats&)> run_;
+  std::function<Verdict(const NGrasp&, ClassifyStats&)> run_n_;  // empty: no N-contact build
 };
 
 }  // namespace fc
