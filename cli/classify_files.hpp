@@ -61,7 +61,6 @@ int classify_files(const ClassifyRun& run, const std::vector<std::string>& files
       try {
         v = classifier.classify(r.grasps[e.index].grasp);
       } catch (const std::invalid_argument& refused) {  // a line kind the kernel does not take
-        std::fwrite(out.data(), 1, out.size(), stdout);
         std::fflush(stdout);
         std::fprintf(stderr, "%s:%zu: %s\n", files[f] == "-" ? "<stdin>" : files[f].c_str(), e.line_number,
                      refused.what());

@@ -23,6 +23,6 @@ inline bool ns_n_exact(const NGrasp& g) {
   return evaluate_n<precision::Exact>(NsNKernel{}, g) == Verdict::ForceClosure;
 }
 
-inline NsNTrace ns_n_exact_trace(const NGrasp& g) { return ns_n_trace(to_integer_n_cone_grasp(g)); }
+inline NsNTrace ns_n_exact_trace(const NGrasp& g) { return ns_n_trace_of_wrenches(integer_n_wrenches(g)); }
 
 }  // namespace fc::test

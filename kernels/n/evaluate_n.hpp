@@ -4,8 +4,8 @@
 // uses: only the grasp type differs (an NGrasp, rounded by to_n_cone_grasp).
 //   Double, Mpfr<B>  the kernel on the rounded input;
 //   Interval         one rounding guard per evaluation; uncertain -> Undecided;
-//   Exact            GMP integers when the kernel is exact on the
-//                    integer-scaled grasp, else rationals;
+//   Exact            GMP integers when the kernel takes integer wrenches
+//                    (integer_n_wrenches), else rationals;
 //   Filtered         a division-free kernel first in SemiStaticDouble (when
 //                    every input magnitude is in its safe range), any other
 //                    in BoundedDouble; uncertain -> the exact build on the
@@ -26,7 +26,7 @@ namespace fc {
 template <class Kernel>
 bool exact_force_closure_n(const Kernel& kernel, const NGrasp& g) {
   if constexpr (is_exact_on_integers<Kernel>::value) {
-    return kernel(to_integer_n_cone_grasp(g));
+    return kernel(integer_n_wrenches(g));
   } else {
     return kernel(to_n_cone_grasp<Rational>(g));
   }

@@ -35,37 +35,6 @@ NConeGrasp<NT> to_n_cone_grasp(const NGrasp& g) {
   return out;
 }
 
-// The integer-scaled exact grasp (the N form of kernels/integer_cone_grasp.hpp):
-// all positions times one positive integer, each edge times its own. The
-// wrench rays, hence the verdict, are unchanged; GMP integers need no gcds.
-inline NConeGrasp<mpz_class> to_integer_n_cone_grasp(const NGrasp& g) {
-  const NConeGrasp<mpq_class> q = to_n_cone_grasp<mpq_class>(g);
-  mpz_class l = 1;
-  for (const auto& c : q.c) {
-    detail::lcm_into(l, c.cone.x);
-    detail::lcm_into(l, c.cone.y);
-  }
-  NConeGrasp<mpz_class> out;
-  out.c.resize(q.c.size());
-  for (std::size_t i = 0; i < q.c.size(); ++i) {
-    const ConeContact<mpq_class>& c = q.c[i].cone;
-    ConeContact<mpz_class>& o = out.c[i].cone;
-    out.c[i].frictionless = q.c[i].frictionless;
-    o.x = detail::scaled(c.x, l);
-    o.y = detail::scaled(c.y, l);
-    mpz_class el = 1, er = 1;
-    detail::lcm_into(el, c.lx);
-    detail::lcm_into(el, c.ly);
-    detail::lcm_into(er, c.rx);
-    detail::lcm_into(er, c.ry);
-    o.lx = detail::scaled(c.lx, el);
-    o.ly = detail::scaled(c.ly, el);
-    o.rx = detail::scaled(c.rx, er);
-    o.ry = detail::scaled(c.ry, er);
-  }
-  return out;
-}
-
 // The primitive wrenches (fx, fy, p x f), torques about the coordinate
 // origin: two a contact, one for a frictionless contact, in contact order.
 template <class NT>
@@ -78,6 +47,24 @@ std::vector<Wrench<NT>> n_primitive_wrenches(const NConeGrasp<NT>& g) {
     if (!k.frictionless) w.push_back({c.rx, c.ry, NT(c.x * c.ry - c.y * c.rx)});
   }
   return w;
+}
+
+// The exact wrenches, each times the lcm of its own denominators: positive
+// multiples, so the wrench rays (hence the verdict) are unchanged, and GMP
+// integers need no gcds. Per wrench, not one factor for all positions: a
+// common denominator of N contacts grows with N (contacts on a circle with
+// 64-bit denominators gave 8,000-bit integers at N = 128).
+inline std::vector<Wrench<mpz_class>> integer_n_wrenches(const NGrasp& g) {
+  const std::vector<Wrench<mpq_class>> q = n_primitive_wrenches(to_n_cone_grasp<mpq_class>(g));
+  std::vector<Wrench<mpz_class>> out(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    mpz_class l = 1;
+    detail::lcm_into(l, q[i].fx);
+    detail::lcm_into(l, q[i].fy);
+    detail::lcm_into(l, q[i].tau);
+    out[i] = {detail::scaled(q[i].fx, l), detail::scaled(q[i].fy, l), detail::scaled(q[i].tau, l)};
+  }
+  return out;
 }
 
 }  // namespace fc

@@ -134,13 +134,15 @@ bool direction_has_overlap(const NT& nx, const NT& ny, const std::vector<HP<NT>>
 
 }  // namespace ns_n_detail
 
+// The test on the primitive wrenches themselves (any positive multiples of
+// them give the same trace).
 template <class NT>
-NsNTrace ns_n_trace(const NConeGrasp<NT>& g) {
+NsNTrace ns_n_trace_of_wrenches(const std::vector<Wrench<NT>>& wrenches) {
   using namespace ns_n_detail;
   NsNTrace t;
   std::vector<HP<NT>> pos, neg;
   std::vector<Direction<NT>> zero;
-  for (const Wrench<NT>& w : n_primitive_wrenches(g)) {
+  for (const Wrench<NT>& w : wrenches) {
     const int s = sign(w.tau);
     if (s > 0) pos.push_back({w.fx, w.fy, w.tau});
     else if (s < 0) neg.push_back({NT(-w.fx), NT(-w.fy), NT(-w.tau)});
@@ -203,6 +205,11 @@ NsNTrace ns_n_trace(const NConeGrasp<NT>& g) {
 }
 
 template <class NT>
+NsNTrace ns_n_trace(const NConeGrasp<NT>& g) {
+  return ns_n_trace_of_wrenches(n_primitive_wrenches(g));
+}
+
+template <class NT>
 bool ns_n_force_closure(const NConeGrasp<NT>& g) {
   return ns_n_trace(g).force_closure;
 }
@@ -210,11 +217,13 @@ bool ns_n_force_closure(const NConeGrasp<NT>& g) {
 // The kernel as a function object, for evaluate_n<Policy>(kernel, grasp).
 struct NsNKernel {
   static constexpr bool division_free = true;  // every sign is a polynomial's
-  // Positions times one positive number, each edge times its own: the wrench
-  // rays are unchanged, so the exact build may run on integers.
+  // Each wrench times its own positive number: the rays are unchanged, so
+  // the exact build may run on integer wrenches (integer_n_wrenches).
   static constexpr bool exact_on_integers = true;
   template <class NT>
   bool operator()(const NConeGrasp<NT>& g) const { return ns_n_force_closure(g); }
+  template <class NT>
+  bool operator()(const std::vector<Wrench<NT>>& w) const { return ns_n_trace_of_wrenches(w).force_closure; }
 };
 
 }  // namespace fc
