@@ -81,11 +81,22 @@ namespace ns_n_detail {
 template <class NT>
 using HP = HomogeneousPoint<NT>;
 
-// Whether q2 lies strictly farther left of the line with (a x a') = l than
-// q1: l.q / q.w compared without dividing (the w's are positive).
+// The sign of how much farther left of the line with (a x a') = l the point
+// q2 lies than q1: l.q / q.w compared without dividing (the w's are
+// positive). Which of two nearly equally far vertices the calipers keep
+// does not matter, only that the one kept is certainly inside when some
+// vertex is; so an uncertain comparison here (a number type that cannot
+// decide, fc::Uncertain) is not passed on: it sets *doubt, and the caller
+// passes Uncertain on only if it would otherwise conclude "separated".
 template <class NT>
-bool farther_left(const NT& lx, const NT& ly, const HP<NT>& q1, const HP<NT>& q2) {
-  return sign(NT(lx * NT(q2.x * q1.w - q1.x * q2.w) + ly * NT(q2.y * q1.w - q1.y * q2.w))) > 0;
+int farther_left(const NT& lx, const NT& ly, const HP<NT>& q1, const HP<NT>& q2, bool* doubt) {
+  const NT d = lx * NT(q2.x * q1.w - q1.x * q2.w) + ly * NT(q2.y * q1.w - q1.y * q2.w);
+  try {
+    return sign(d);
+  } catch (const Uncertain&) {
+    *doubt = true;
+    return 0;
+  }
 }
 
 // For each edge h[i] -> h[i+1] of the counterclockwise hull h that
@@ -102,16 +113,22 @@ bool every_edge_has_other_inside(const std::vector<HP<NT>>& h, const std::vector
     const HP<NT>& a = h[i];
     const HP<NT>& b = h[(i + 1) % m];
     const NT lx = a.y * b.w - a.w * b.y, ly = a.w * b.x - a.x * b.w;  // of a x b
+    bool doubt = false;
     if (calipers && i > 0) {
-      // The farthest vertex for this edge is at or after the previous one.
-      for (std::size_t steps = 0; steps < k && farther_left(lx, ly, other[j], other[(j + 1) % k]); ++steps)
+      // The farthest vertex for this edge is at or after the previous one;
+      // advance only on a certain gain, so j never passes the farthest.
+      for (std::size_t steps = 0; steps < k && farther_left(lx, ly, other[j], other[(j + 1) % k], &doubt) > 0; ++steps)
         j = (j + 1) % k;
     } else {
       j = 0;
       for (std::size_t t = 1; t < k; ++t)
-        if (farther_left(lx, ly, other[j], other[t])) j = t;
+        if (farther_left(lx, ly, other[j], other[t], &doubt) > 0) j = t;
     }
-    if (wanted(a, b) && orient(a, b, other[j]) <= 0) return false;
+    if (!wanted(a, b) || orient(a, b, other[j]) > 0) continue;
+    // Near-ties were passed: the next vertex may be the farther one.
+    if (doubt && k > 1 && orient(a, b, other[(j + 1) % k]) > 0) continue;
+    if (doubt) throw Uncertain();
+    return false;
   }
   return true;
 }
