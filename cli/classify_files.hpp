@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -82,10 +83,22 @@ int classify_files(const ClassifyRun& run, const std::vector<std::string>& files
   // Whether verdicts are still wanted: not after a bad line without
   // --keep-going. Read by the parsing threads, written only between chunks.
   bool wanted = true;
+  // A kernel that does not take a line's kind (a three-contact kernel on an
+  // N-contact line) throws std::invalid_argument: that line is then a bad
+  // line of this run, under the same all-or-nothing rule as a bad token.
+  auto classify_line = [](Classifier& c, Classified& out, std::string* why) {
+    try {
+      out.verdict = c.classify(out.grasp);
+      return true;
+    } catch (const std::invalid_argument& refused) {
+      if (why) *why = refused.what();
+      return false;
+    }
+  };
   auto parse_and_classify = [&](std::string_view line, std::size_t column_base, Classified& out,
                                 std::string* why, bool* blank) {
     if (!parse(line, column_base, out.grasp, why, blank)) return false;
-    if (run.parallel_verdicts && wanted) out.verdict = classifiers[omp_get_thread_num()].classify(out.grasp);
+    if (run.parallel_verdicts && wanted) return classify_line(classifiers[omp_get_thread_num()], out, why);
     return true;
   };
   auto report = [&](const ReadError& e) {
@@ -110,8 +123,13 @@ int classify_files(const ClassifyRun& run, const std::vector<std::string>& files
             verdicts += '!';
           } else if (!wanted) {
             verdicts += '-';  // never printed: the run prints nothing
+          } else if (run.parallel_verdicts) {
+            verdicts += verdict_char(o.grasp.verdict);
+          } else if (std::string refused; classify_line(classifiers[0], o.grasp, &refused)) {
+            verdicts += verdict_char(o.grasp.verdict);
           } else {
-            verdicts += verdict_char(run.parallel_verdicts ? o.grasp.verdict : classifiers[0].classify(o.grasp.grasp));
+            report({name, o.line_number, std::move(refused)});
+            verdicts += '!';
           }
         },
         [&](const StreamSummary& so_far) { progress.update(bytes_before + so_far.bytes); }, options);

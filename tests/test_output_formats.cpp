@@ -163,7 +163,7 @@ fc::FuzzReport odd_fuzz_report() {
   fc::FuzzReport r;
   r.config.reference = kOdd;
   r.config.n = 4;
-  r.families = {fc::FamilySpec{fc::CorpusFamily::Collinear, 0}};
+  r.families = {"collinear"};
   r.exact_force_closure = {2};
   fc::FuzzReportCell cell;
   cell.kernel = kOdd;
@@ -187,7 +187,7 @@ fc::CampaignState odd_campaign() {
   fc::CampaignConfig c;
   c.kernel = kOdd;
   c.reference = kOdd;
-  c.families = {fc::FamilySpec{fc::CorpusFamily::Generic, 0}};
+  c.families = {"generic"};
   c.n = 4;
   fc::CampaignState s = fc::CampaignState::start(c);
   s.families[0].cursor = 4;
