@@ -165,6 +165,7 @@ fc::FuzzReport odd_fuzz_report() {
   r.config.n = 4;
   r.families = {"collinear"};
   r.exact_force_closure = {2};
+  r.reference_undecided = {0};
   fc::FuzzReportCell cell;
   cell.kernel = kOdd;
   cell.precision.kind = fc::PrecisionChoice::Kind::Filtered;
@@ -323,7 +324,7 @@ TEST_CASE("fuzz report: fuzz_report.json is strict JSON and its CSV RFC 4180, wh
   CHECK(j.at("reference") == kOdd);
   CHECK(j.at("n") == 4);
   CHECK(j.at("seconds") == 1.5);
-  CHECK(j.at("families") == json::array({{{"family", "collinear"}, {"exact_force_closure", 2}}}));
+  CHECK(j.at("families") == json::array({{{"family", "collinear"}, {"exact_force_closure", 2}, {"reference_undecided", 0}}}));
   REQUIRE(j.at("cells").size() == 1);
   const json& c = j.at("cells")[0];
   CHECK(c.at("kernel") == kOdd);
