@@ -16,6 +16,24 @@ set_property(CACHE FC_DEFAULT_PRECISION PROPERTY STRINGS double interval exact f
 option(FC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(FC_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
 
+# The Python module is built for Debian's own python3, never for whichever
+# python3 comes first on PATH (a pyenv or conda one has neither Debian's
+# pybind11 nor its NumPy). On by default when that python3's headers and
+# pybind11 are found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The python3 the fcstudy module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(FC_PYTHON_FOUND ON)
+else()
+  set(FC_PYTHON_FOUND OFF)
+endif()
+option(FC_PYTHON "Build the Python module fcstudy (pybind11, NumPy)" ${FC_PYTHON_FOUND})
+
 find_package(CGAL REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -83,7 +101,6 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/layers/cli)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/cli ${PROJECT_BINARY_DIR}/layers/cli/cli SYMBOLIC)
 target_include_directories(fcstudy PRIVATE ${PROJECT_BINARY_DIR}/layers/cli)
 target_link_libraries(fcstudy PRIVATE fc CLI11::CLI11 nlohmann_json::nlohmann_json)
-
 install(TARGETS fc ${FC_LAYER_TARGETS} EXPORT fcstudyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fcstudy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY support predicates corpus kernels fuzz reports DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fcstudy
@@ -104,6 +121,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fcstudyConfig.cmake
 if(FC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FC_PYTHON)
+  if(NOT FC_PYTHON_FOUND)
+    message(FATAL_ERROR "FC_PYTHON=ON needs Python 3's headers and pybind11 (Debian: python3-dev pybind11-dev "
+            "python3-numpy); found Python3 ${Python3_FOUND} (${Python3_EXECUTABLE}), pybind11 ${pybind11_FOUND}")
+  endif()
+  # Where Debian's python3 looks, under /usr (the package) and /usr/local (cmake --install).
+  set(FC_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+      CACHE STRING "Install directory of the Python module, relative to the prefix")
+  add_subdirectory(python)
 endif()
 if(FC_FUZZ)
   # libFuzzer and -fsanitize=fuzzer exist only in LLVM clang (not GCC, not AppleClang).

@@ -8,6 +8,7 @@ packages=(
   catch2 libqhull-dev libccd-dev libglpk-dev
   libcli11-dev nlohmann-json3-dev
   python3
+  python3-dev pybind11-dev python3-numpy python3-pytest
   clang-14 libclang-rt-14-dev libomp-14-dev
 )
 SUDO=""

@@ -15,7 +15,7 @@ if [ -n "$cited" ]; then
   echo "$cited"
   status=1
 fi
-for f in $(echo "$sources" | grep -E '^(support|predicates|corpus|kernels|fuzz|reports|cli)/.*\.(cpp|hpp)$'); do
+for f in $(echo "$sources" | grep -E '^(support|predicates|corpus|kernels|fuzz|reports|cli|python)/.*\.(cpp|hpp)$'); do
   n=$(wc -l < "$f")
   if [ "$n" -gt 650 ]; then
     echo "FAIL: $f has $n lines (one concept a file: split it)"

@@ -1,0 +1,55 @@
+# Grasps per second through fcstudy.force_closure (the Python batch call)
+# beside the C++ path on the same grasps: `fcstudy classify` on them written
+# as a .grasps file (one thread, reading included) and the kernel alone
+# (`fcstudy bench` prints ns per test on prepared inputs). The grasps are
+# `fcstudy bench`'s kind: contacts on a circle of radius 100, inward normals,
+# mu = 1120/6351 (rounded to double here), seeded.
+#   PYTHONPATH=build/python /usr/bin/python3 python/bench/bench_force_closure.py [--n 1000000] [--cli build/fcstudy]
+import argparse
+import os
+import subprocess
+import tempfile
+import time
+
+import numpy as np
+
+import fcstudy
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--n", type=int, default=1_000_000)
+ap.add_argument("--seed", type=int, default=1)
+ap.add_argument("--cli", default="build/fcstudy")
+ap.add_argument("--kernel", default="ns")
+ap.add_argument("--precision", default="filtered")
+a = ap.parse_args()
+
+rng = np.random.default_rng(a.seed)
+angles = rng.uniform(0, 2 * np.pi, size=(a.n, 3))
+points = 100 * np.stack([np.cos(angles), np.sin(angles)], axis=-1)
+normals = -points
+mu = 1120 / 6351
+
+
+def timed(f):
+    t = time.perf_counter()
+    out = f()
+    return out, time.perf_counter() - t
+
+
+rows = []
+for threads in (0, 1):
+    v, s = timed(lambda: fcstudy.force_closure(points, normals, mu, kernel=a.kernel, precision=a.precision,
+                                                threads=threads))
+    rows.append((f"fcstudy.force_closure, threads={threads or os.cpu_count()}", s))
+with tempfile.TemporaryDirectory() as tmp:
+    path = os.path.join(tmp, "bench.grasps")
+    _, s = timed(lambda: fcstudy.write_grasps(path, points, normals, mu))
+    rows.append(("fcstudy.write_grasps (for the CLI run)", s))
+    out, s = timed(lambda: subprocess.run([a.cli, "classify", "--kernel", a.kernel, "--precision", a.precision, path],
+                                          check=True, capture_output=True, text=True).stdout)
+    rows.append(("fcstudy classify (C++, 1 thread, parsing included)", s))
+    assert out.split() == [str(x) for x in v.tolist()], "the CLI and the module disagree"
+print(f"{a.n} grasps, kernel {a.kernel}, precision {a.precision}, force closure {int((v == 1).sum())}")
+print(f"{'path':55} {'seconds':>8} {'grasps/s':>12}")
+for name, s in rows:
+    print(f"{name:55} {s:8.2f} {a.n / s:12,.0f}")

@@ -1,0 +1,162 @@
+#include "grasp_files.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cerrno>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "corpus/3d/grasps3_io.hpp"
+#include "corpus/grasps_io.hpp"
+#include "corpus/rational_text.hpp"
+#include "grasp_arrays.hpp"
+#include "number_array.hpp"
+#include "predicates/number_types.hpp"
+#include "support/durable_file.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace fc::python {
+
+namespace {
+
+// The numbers of one output array, in C order, exactly; turned into an object
+// array of Fractions or a float64 array of the nearest doubles.
+struct Column {
+  std::vector<mpq_class> values;
+  std::vector<std::size_t> lines;  // the line of each value, for messages
+};
+
+py::array to_array(const Column& c, std::vector<py::ssize_t> shape, bool exact, const std::string& path) {
+  if (exact) {
+    py::list items;
+    for (const mpq_class& q : c.values) items.append(to_fraction(q));
+    py::array flat = py::module_::import("numpy").attr("array")(items, "dtype"_a = "object");
+    return flat.attr("reshape")(py::tuple(py::cast(shape)));
+  }
+  py::array_t<double> out(shape);
+  double* d = out.mutable_data();
+  for (std::size_t i = 0; i < c.values.size(); ++i) {
+    d[i] = nearest_double(c.values[i]);
+    if (!std::isfinite(d[i]))
+      throw py::value_error(path + ":" + std::to_string(c.lines[i]) + ": " + format_rational(c.values[i]).substr(0, 40) +
+                            " is beyond the doubles (read it with exact=True)");
+  }
+  return std::move(out);
+}
+
+template <class Result>
+void raise_if_bad(const Result& r) {
+  if (r.ok()) return;
+  std::string message;
+  for (const ReadError& e : r.errors) message += (message.empty() ? "" : "\n") + e.message();
+  throw py::value_error(message);
+}
+
+void open_or_raise(const std::string& path) {
+  std::ifstream probe(path);
+  if (!probe) {
+    errno = errno ? errno : ENOENT;
+    PyErr_SetFromErrnoWithFilename(PyExc_OSError, path.c_str());
+    throw py::error_already_set();
+  }
+}
+
+}  // namespace
+
+bool is_spatial_path(const std::string& path) {
+  const std::string ext = ".grasps3";
+  return path.size() >= ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
+}
+
+py::dict read_grasp_file(const std::string& path, bool exact) {
+  open_or_raise(path);
+  const bool spatial = is_spatial_path(path);
+  const py::ssize_t dim = spatial ? 3 : 2;
+  Column points, normals, mu;
+  std::vector<std::int8_t> expected;
+  std::vector<std::int64_t> lines;
+  auto add = [](Column& col, const mpq_class& q, std::size_t line) {
+    col.values.push_back(q);
+    col.lines.push_back(line);
+  };
+  auto finish = [&](std::size_t line, const std::optional<bool>& e) {
+    expected.push_back(e ? static_cast<std::int8_t>(*e) : std::int8_t{-1});
+    lines.push_back(static_cast<std::int64_t>(line));
+  };
+  if (spatial) {
+    const ReadResult3 r = read_grasps3_file(path);
+    raise_if_bad(r);
+    for (const Grasp3Line& l : r.grasps) {
+      for (const Contact3& c : l.grasp.contacts) {
+        if (c.form != Contact3::Form::Circular)
+          throw py::value_error(path + ":" + std::to_string(l.line_number) +
+                                ": a polyhedral (edges) line has no normal and mu; read_grasps reads circular lines");
+        for (int k = 0; k < 3; ++k) add(points, c.p[k], l.line_number), add(normals, c.n[k], l.line_number);
+        add(mu, c.mu, l.line_number);
+      }
+      finish(l.line_number, l.grasp.expected);
+    }
+  } else {
+    const ReadResult r = read_grasps_file(path);
+    raise_if_bad(r);
+    for (const GraspLine& l : r.grasps) {
+      for (const Contact& c : l.grasp.contacts) {
+        if (c.form != Contact::Form::Normal)
+          throw py::value_error(path + ":" + std::to_string(l.line_number) +
+                                ": a cone line has no normal and mu; read_grasps reads plain and mus lines");
+        add(points, c.x, l.line_number), add(points, c.y, l.line_number);
+        add(normals, c.nx, l.line_number), add(normals, c.ny, l.line_number);
+        add(mu, c.mu, l.line_number);
+      }
+      finish(l.line_number, l.grasp.expected);
+    }
+  }
+  const py::ssize_t m = static_cast<py::ssize_t>(lines.size());
+  py::array_t<std::int8_t> e(m);
+  std::copy(expected.begin(), expected.end(), e.mutable_data());
+  py::array_t<std::int64_t> n(m);
+  std::copy(lines.begin(), lines.end(), n.mutable_data());
+  return py::dict("points"_a = to_array(points, {m, 3, dim}, exact, path),
+                  "normals"_a = to_array(normals, {m, 3, dim}, exact, path),
+                  "mu"_a = to_array(mu, {m, 3}, exact, path), "expected"_a = e, "line"_a = n);
+}
+
+void write_grasp_file(const std::string& path, py::handle points, py::handle normals, py::handle mu,
+                      py::handle expected) {
+  const bool spatial = is_spatial_path(path);
+  const GraspArrays arrays(points, normals, mu, spatial ? 3 : 2);
+  std::vector<std::optional<bool>> verdicts(arrays.size());
+  if (!expected.is_none()) {
+    py::array_t<std::int64_t> e = py::module_::import("numpy").attr("asarray")(expected, "dtype"_a = "int64");
+    if (e.ndim() != 1 || static_cast<std::size_t>(e.shape(0)) != arrays.size())
+      throw py::value_error("expected: shape (" + std::to_string(arrays.size()) + ",) of 0, 1 or -1 (none) wanted");
+    for (std::size_t i = 0; i < arrays.size(); ++i) {
+      const std::int64_t v = e.at(static_cast<py::ssize_t>(i));
+      if (v < -1 || v > 1) throw py::value_error("expected[" + std::to_string(i) + "] must be 0, 1 or -1, got " + std::to_string(v));
+      if (v >= 0) verdicts[i] = v == 1;
+    }
+  }
+  std::ostringstream text;
+  if (spatial) {
+    std::vector<Grasp3> gs;
+    for (std::size_t i = 0; i < arrays.size(); ++i) gs.push_back(arrays.spatial(i)), gs.back().expected = verdicts[i];
+    write_grasps3(text, gs);  // throws std::invalid_argument (ValueError) for mus a line cannot state
+  } else {
+    std::vector<Grasp> gs;
+    for (std::size_t i = 0; i < arrays.size(); ++i) gs.push_back(arrays.planar(i)), gs.back().expected = verdicts[i];
+    write_grasps(text, gs);
+  }
+  try {
+    write_file_atomically(path, text.str());
+  } catch (const std::runtime_error& e) {
+    PyErr_SetString(PyExc_OSError, e.what());  // the file system's fault, not the grasps'
+    throw py::error_already_set();
+  }
+}
+
+}  // namespace fc::python
