@@ -101,6 +101,18 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/layers/cli)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/cli ${PROJECT_BINARY_DIR}/layers/cli/cli SYMBOLIC)
 target_include_directories(fcstudy PRIVATE ${PROJECT_BINARY_DIR}/layers/cli)
 target_link_libraries(fcstudy PRIVATE fc CLI11::CLI11 nlohmann_json::nlohmann_json)
+# MPI: `mpirun -n P fcstudy fuzz|reproduce` spreads one campaign or study over
+# the ranks (cli/mpi_world.*, the only MPI code). On by default when found.
+find_package(MPI COMPONENTS CXX QUIET)
+option(FC_MPI "Run fuzz campaigns and the study over MPI ranks" ${MPI_CXX_FOUND})
+if(FC_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "FC_MPI=ON needs MPI for C++ (Debian: libopenmpi-dev openmpi-bin)")
+  endif()
+  target_link_libraries(fcstudy PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(fcstudy PRIVATE FC_MPI=1)
+endif()
+
 install(TARGETS fc ${FC_LAYER_TARGETS} EXPORT fcstudyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fcstudy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY support predicates corpus kernels fuzz reports DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fcstudy

@@ -8,10 +8,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/mpi_campaign.hpp"
+#include "cli/mpi_world.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "fuzz/campaign.hpp"
@@ -96,7 +99,13 @@ int campaign(CampaignArgs& a) {
   };
   CampaignRun run;
   try {
-    run = run_campaign(c, files, progress);
+    if (mpi::world().several()) {  // mpirun -n P: the ranks are the shards, rank 0 merges and reports
+      std::optional<CampaignRun> merged = run_campaign_on_ranks(c, files, progress);
+      if (!merged) return kExitOk;
+      run = std::move(*merged);
+    } else {
+      run = run_campaign(c, files, progress);
+    }
     bar.reset();  // ends the last progress line before the table
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", me, e.what());

@@ -3,12 +3,15 @@
 // declares the options, draws the progress line and prints the tables.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/mpi_study.hpp"
+#include "cli/mpi_world.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "corpus/test_objects.hpp"
@@ -83,7 +86,13 @@ int run_reproduce(Options& o) {
 
   StudyResult result;
   try {
-    result = run_study(options, callbacks);
+    if (mpi::world().several()) {  // mpirun -n P: the cases spread over the ranks, rank 0 writes
+      std::optional<StudyResult> gathered = run_study_on_ranks(options, callbacks);
+      if (!gathered) return kExitOk;  // rank 0 writes the tables and files
+      result = std::move(*gathered);
+    } else {
+      result = run_study(options, callbacks);
+    }
     progress.finish();
   } catch (const std::invalid_argument& e) {
     progress.finish();

@@ -9,6 +9,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev
   python3
   python3-dev pybind11-dev python3-numpy python3-pytest
+  libopenmpi-dev openmpi-bin
   clang-14 libclang-rt-14-dev libomp-14-dev
 )
 SUDO=""

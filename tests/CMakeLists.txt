@@ -25,3 +25,9 @@ add_subdirectory(layers)
 add_test(NAME house_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house_test.sh ${CMAKE_SOURCE_DIR})
 # The 3D commands end to end: classify3d, corpus gen3d, bench3d.
 add_test(NAME cli3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_test.sh $<TARGET_FILE:fcstudy>)
+# Campaigns and the study over two MPI ranks equal one process (as root,
+# OpenMPI needs --allow-run-as-root; --oversubscribe lets 2 ranks share fewer cores).
+if(FC_MPI)
+  add_test(NAME mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:fcstudy>
+           ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
+endif()

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# `mpirun -n 2 fcstudy fuzz` and `mpirun -n 2 fcstudy reproduce` against one
+# process: the campaign directory holds the same files with the same
+# content (only the measured seconds differ), also after a rank is killed
+# mid-run and the command rerun; the study's counts are the same.
+# Usage: FCSTUDY MPIEXEC [MPIEXEC_FLAGS...]
+set -u
+bin=$1
+shift
+mpirun=("$@" -n 2)
+here=$(cd "$(dirname "$0")" && pwd)
+. "$here/cli_check_lib.sh"
+
+# The files of a campaign directory, with the measured seconds taken out.
+normalized() {  # DIR
+  (cd "$1" && ls && for f in $(ls); do echo "== $f"; sed -E '/^seconds /d; /s of work$/d; /"seconds":/d' "$f"; done)
+}
+
+campaign=(fuzz --kernel ns --precision double --family all --n 300 --seed 11 --threads 1)
+"$bin" "${campaign[@]}" -o "$tmp/one" >"$tmp/one.out" 2>/dev/null
+check "one process runs" test $? -eq 0
+"${mpirun[@]}" "$bin" "${campaign[@]}" -o "$tmp/two" >"$tmp/two.out" 2>"$tmp/two.err"
+check "two ranks run" test $? -eq 0
+check "two ranks: the same files and content" diff <(normalized "$tmp/one") <(normalized "$tmp/two")
+check "findings are not empty (the test compares something)" test -s "$tmp/one/disagreements.grasps"
+check "the shards are gone after the merge" test ! -e "$tmp/two.shards"
+check "rank 0 alone prints the table" test "$(grep -c '^total' "$tmp/two.out")" -eq 1
+check "a merged campaign rerun is complete" "${mpirun[@]}" "$bin" "${campaign[@]}" -o "$tmp/two" >/dev/null 2>&1
+check "... and unchanged" diff <(normalized "$tmp/one") <(normalized "$tmp/two")
+check "--shard with MPI is refused" bash -c '! "$@" >/dev/null 2>&1' _ "${mpirun[@]}" "$bin" "${campaign[@]}" \
+  --shard 0/2 -o "$tmp/three"
+
+# A rank killed mid-run leaves its shard's checkpoint; the rerun resumes it.
+long=(fuzz --kernel ns --precision double --family all --n 1000 --seed 11 --threads 1)
+"$bin" "${long[@]}" -o "$tmp/long1" >/dev/null 2>&1
+"${mpirun[@]}" "$bin" "${long[@]}" -o "$tmp/long2" >/dev/null 2>&1 &
+job=$!
+sleep 2
+for p in $(ps -o pid= --ppid "$job"); do kill -KILL "$p" 2>/dev/null; break; done
+wait "$job"
+killed=$?
+if [ -e "$tmp/long2.shards" ]; then
+  check "a killed run leaves a shard checkpoint" bash -c 'ls "$1"/*/checkpoint >/dev/null 2>&1' _ "$tmp/long2.shards"
+else
+  echo "note: the run finished before the kill (status $killed); the resume is not exercised"
+fi
+"${mpirun[@]}" "$bin" "${long[@]}" -o "$tmp/long2" >"$tmp/long2.out" 2>/dev/null
+check "the rerun completes" test $? -eq 0
+check "the resumed campaign equals one process" diff <(normalized "$tmp/long1") <(normalized "$tmp/long2")
+
+# The study: two ranks, the same counts as one process.
+study=(reproduce --n 12 --objects a,b,c --kernels ns,gjk,zc --no-figures --no-cache --threads 1)
+"$bin" "${study[@]}" --out "$tmp/s1" >"$tmp/s1.out" 2>/dev/null
+check "one-process study runs" test $? -eq 0
+"${mpirun[@]}" "$bin" "${study[@]}" --out "$tmp/s2" >"$tmp/s2.out" 2>/dev/null
+check "two-rank study runs" test $? -eq 0
+counts() {  # the results.csv without its time columns
+  python3 - "$1" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+for r in rows:
+    print({k: v for k, v in r.items() if "time" not in k and "pct" not in k and "ratio" not in k})
+PY
+}
+check "two ranks: the same results.csv counts" diff <(counts "$tmp/s1/results.csv") <(counts "$tmp/s2/results.csv")
+check "the study's csv has rows" test "$(counts "$tmp/s1/results.csv" | wc -l)" -ge 6
+finish "mpi"
