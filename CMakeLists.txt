@@ -130,6 +130,28 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fcstudyConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/fcstudyConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fcstudy)
 
+# `cpack -G DEB` (run in the build directory): one Debian package with the
+# CLI, the static libraries, the headers, the CMake config and the Python
+# module, installed under /usr. The shared libraries the binaries load are
+# found by dpkg-shlibdeps; what a project building against the headers needs
+# (find_package(fcstudy) finds these) and the module's NumPy are listed.
+set(CPACK_PACKAGE_NAME fcstudy)
+set(CPACK_PACKAGE_VENDOR "fcstudy")
+set(CPACK_PACKAGE_CONTACT "fcstudy maintainers <fcstudy@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "exact-arithmetic robustness studies of grasp force-closure tests")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(FC_DEB_DEPENDS "libcgal-dev, libgmp-dev, libmpfr-dev, libboost-dev, libeigen3-dev, libqhull-dev, libccd-dev, libglpk-dev, pkg-config")
+if(FC_PYTHON)
+  # The module is built for one Python ABI (3.11 on Debian 12).
+  math(EXPR FC_PYTHON_NEXT_MINOR "${Python3_VERSION_MINOR} + 1")
+  set(FC_DEB_DEPENDS "${FC_DEB_DEPENDS}, python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${FC_PYTHON_NEXT_MINOR}), python3-numpy")
+endif()
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "${FC_DEB_DEPENDS}")
+include(CPack)
+
 if(FC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -10,6 +10,7 @@ packages=(
   python3
   python3-dev pybind11-dev python3-numpy python3-pytest
   libopenmpi-dev openmpi-bin
+  dpkg-dev
   clang-14 libclang-rt-14-dev libomp-14-dev
 )
 SUDO=""

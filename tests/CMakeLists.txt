@@ -31,3 +31,9 @@ if(FC_MPI)
   add_test(NAME mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:fcstudy>
            ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
 endif()
+# The Debian package (cpack -G DEB) works unpacked: CLI, Python module, find_package.
+if(FC_PYTHON)
+  set(FC_DEB_TEST_PYTHON ${Python3_EXECUTABLE})
+endif()
+add_test(NAME deb_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_package_test.sh ${CMAKE_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR} ${FC_DEB_TEST_PYTHON})
