@@ -16,6 +16,24 @@ set_property(CACHE FC_DEFAULT_PRECISION PROPERTY STRINGS double interval exact f
 option(FC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(FC_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
 
+# The Python module is built for Debian's own python3, never for whichever
+# python3 comes first on PATH (a pyenv or conda one has neither Debian's
+# pybind11 nor its NumPy). On by default when that python3's headers and
+# pybind11 are found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The python3 the fcstudy module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(FC_PYTHON_FOUND ON)
+else()
+  set(FC_PYTHON_FOUND OFF)
+endif()
+option(FC_PYTHON "Build the Python module fcstudy (pybind11, NumPy)" ${FC_PYTHON_FOUND})
+
 find_package(CGAL REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -112,6 +130,17 @@ file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/layers/cli)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/cli ${PROJECT_BINARY_DIR}/layers/cli/cli SYMBOLIC)
 target_include_directories(fcstudy PRIVATE ${PROJECT_BINARY_DIR}/layers/cli)
 target_link_libraries(fcstudy PRIVATE fc CLI11::CLI11 nlohmann_json::nlohmann_json)
+# MPI: `mpirun -n P fcstudy fuzz|reproduce` spreads one campaign or study over
+# the ranks (cli/mpi_world.*, the only MPI code). On by default when found.
+find_package(MPI COMPONENTS CXX QUIET)
+option(FC_MPI "Run fuzz campaigns and the study over MPI ranks" ${MPI_CXX_FOUND})
+if(FC_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "FC_MPI=ON needs MPI for C++ (Debian: libopenmpi-dev openmpi-bin)")
+  endif()
+  target_link_libraries(fcstudy PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(fcstudy PRIVATE FC_MPI=1)
+endif()
 
 install(TARGETS fc ${FC_LAYER_TARGETS} EXPORT fcstudyTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS fcstudy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -130,9 +159,41 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fcstudyConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/fcstudyConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fcstudy)
 
+# `cpack -G DEB` (run in the build directory): one Debian package with the
+# CLI, the static libraries, the headers, the CMake config and the Python
+# module, installed under /usr. The shared libraries the binaries load are
+# found by dpkg-shlibdeps; what a project building against the headers needs
+# (find_package(fcstudy) finds these) and the module's NumPy are listed.
+set(CPACK_PACKAGE_NAME fcstudy)
+set(CPACK_PACKAGE_VENDOR "fcstudy")
+set(CPACK_PACKAGE_CONTACT "fcstudy maintainers <fcstudy@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "exact-arithmetic robustness studies of grasp force-closure tests")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(FC_DEB_DEPENDS "libcgal-dev, libgmp-dev, libmpfr-dev, libboost-dev, libeigen3-dev, libqhull-dev, libccd-dev, libglpk-dev, pkg-config")
+if(FC_PYTHON)
+  # The module is built for one Python ABI (3.11 on Debian 12).
+  math(EXPR FC_PYTHON_NEXT_MINOR "${Python3_VERSION_MINOR} + 1")
+  set(FC_DEB_DEPENDS "${FC_DEB_DEPENDS}, python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${FC_PYTHON_NEXT_MINOR}), python3-numpy")
+endif()
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "${FC_DEB_DEPENDS}")
+include(CPack)
+
 if(FC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FC_PYTHON)
+  if(NOT FC_PYTHON_FOUND)
+    message(FATAL_ERROR "FC_PYTHON=ON needs Python 3's headers and pybind11 (Debian: python3-dev pybind11-dev "
+            "python3-numpy); found Python3 ${Python3_FOUND} (${Python3_EXECUTABLE}), pybind11 ${pybind11_FOUND}")
+  endif()
+  # Where Debian's python3 looks, under /usr (the package) and /usr/local (cmake --install).
+  set(FC_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+      CACHE STRING "Install directory of the Python module, relative to the prefix")
+  add_subdirectory(python)
 endif()
 if(FC_FUZZ)
   # libFuzzer and -fsanitize=fuzzer exist only in LLVM clang (not GCC, not AppleClang).

@@ -32,3 +32,15 @@ add_test(NAME cli3d_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_fuzz_tes
 # classify and classify3d on large files: all-or-nothing and --keep-going
 # hold across the streaming reader's chunks.
 add_test(NAME cli_stream COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_stream_test.sh $<TARGET_FILE:fcstudy>)
+# Campaigns and the study over two MPI ranks equal one process (as root,
+# OpenMPI needs --allow-run-as-root; --oversubscribe lets 2 ranks share fewer cores).
+if(FC_MPI)
+  add_test(NAME mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_test.sh $<TARGET_FILE:fcstudy>
+           ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
+endif()
+# The Debian package (cpack -G DEB) works unpacked: CLI, Python module, find_package.
+if(FC_PYTHON)
+  set(FC_DEB_TEST_PYTHON ${Python3_EXECUTABLE})
+endif()
+add_test(NAME deb_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_package_test.sh ${CMAKE_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR} ${FC_DEB_TEST_PYTHON})
