@@ -14,6 +14,7 @@ void add_bench3d_command(CommandLine& cli);
 void add_kernels_command(CommandLine& cli);
 void add_bench_command(CommandLine& cli);
 void add_reproduce_command(CommandLine& cli);
+void add_reproduce3d_command(CommandLine& cli);
 void add_corpus_command(CommandLine& cli);
 void add_corpus3d_commands(CommandLine& cli, CLI::App& corpus);  // `corpus families3`, `corpus gen3d`
 void add_fuzz_command(CommandLine& cli);

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   fc::cli::CommandLine cli(kDescription, kFooter, version);
   // In the order the overview lists them.
   fc::cli::add_reproduce_command(cli);
+  fc::cli::add_reproduce3d_command(cli);
   fc::cli::add_classify_command(cli);
   fc::cli::add_classify3d_command(cli);
   fc::cli::add_corpus_command(cli);

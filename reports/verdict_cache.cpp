@@ -132,17 +132,24 @@ std::uint64_t contact_checksum(const std::vector<Contact>& contacts) {
   return h;
 }
 
+std::uint64_t VerdictKey::verdict_count() const {
+  return triples ? triples : triple_count(static_cast<std::size_t>(n));
+}
+
 std::string VerdictKey::file_name() const {
-  return sanitise(object) + "_mu" + sanitise(mu) + "_seed" + std::to_string(seed) + "_n" + std::to_string(n) + "_" +
-         hex64(contacts) + ".verdicts";
+  // The 2D study's names (reference hull-exact, every triple) stay as they were.
+  std::string name = sanitise(object) + "_mu" + sanitise(mu) + "_seed" + std::to_string(seed) + "_n" + std::to_string(n);
+  if (triples) name += "_t" + std::to_string(triples);
+  if (reference != "hull-exact") name = sanitise(reference) + "_" + name;
+  return name + "_" + hex64(contacts) + ".verdicts";
 }
 
 std::string encode_verdicts(const VerdictKey& key, const std::vector<std::uint8_t>& verdicts) {
   check_key(key);
-  const std::uint64_t triples = triple_count(static_cast<std::size_t>(key.n));
+  const std::uint64_t triples = key.verdict_count();
   if (verdicts.size() != triples)
-    throw std::invalid_argument("verdict cache: " + std::to_string(verdicts.size()) + " verdicts for C(" +
-                                std::to_string(key.n) + ", 3) = " + std::to_string(triples) + " triples");
+    throw std::invalid_argument("verdict cache: " + std::to_string(verdicts.size()) + " verdicts for " +
+                                std::to_string(triples) + " triples");
   std::uint64_t fc = 0;
   for (std::uint8_t v : verdicts) fc += v != 0;
   const std::string bits = pack(verdicts);
@@ -160,7 +167,7 @@ CacheLoad load_verdicts(const std::string& path, const VerdictKey& key, std::vec
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) return invalid("read error");
 
-  const std::uint64_t triples = triple_count(static_cast<std::size_t>(key.n));
+  const std::uint64_t triples = key.verdict_count();
   std::size_t pos = 0;
   const std::size_t eol = text.find('\n');
   if (eol == std::string::npos || text.compare(0, eol, kMagic) != 0) return invalid("not a verdict cache file (v1)");

@@ -49,6 +49,13 @@ struct VerdictKey {
   std::uint64_t seed = 0;
   int n = 0;
   std::uint64_t contacts = 0;  // contact_checksum
+  // How many verdicts the file holds: 0 means one per triple of the n
+  // contacts, C(n, 3), in triple_index order; otherwise that many, in an
+  // order the caller fixes (the 3D study's seeded random triples, whose
+  // list the caller folds into `contacts`).
+  std::uint64_t triples = 0;
+
+  std::uint64_t verdict_count() const;
 
   // A file name that differs whenever the key does (object and mu sanitised
   // to [A-Za-z0-9._-], the contact checksum in hex).
@@ -62,13 +69,13 @@ struct CacheLoad {
   std::string reason;  // why an Invalid file was refused
 };
 
-// Reads `path` into `verdicts` (one 0/1 byte per triple; C(key.n, 3) of them)
+// Reads `path` into `verdicts` (one 0/1 byte per triple; key.verdict_count() of them)
 // if and only if it is a valid file for `key`; otherwise leaves `verdicts`
 // empty and says why.
 CacheLoad load_verdicts(const std::string& path, const VerdictKey& key, std::vector<std::uint8_t>& verdicts);
 
 // Writes the file atomically; throws std::runtime_error on an I/O failure and
-// std::invalid_argument if verdicts.size() != C(key.n, 3) or a key field
+// std::invalid_argument if verdicts.size() != key.verdict_count() or a key field
 // holds whitespace.
 void store_verdicts(const std::string& path, const VerdictKey& key, const std::vector<std::uint8_t>& verdicts);
 

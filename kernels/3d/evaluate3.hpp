@@ -172,16 +172,25 @@ struct Evaluate3<precision::Filtered> {
   template <class Kernel>
   static Verdict run_prepared(const Kernel& kernel, const Grasp3View<filter_number>& fast, const Grasp3& g,
                               FilterStats* stats = nullptr) {
+    return run_prepared_lazy(kernel, fast, [&g]() -> const Grasp3& { return g; }, stats);
+  }
+  // The same, for callers that hold no Grasp3 per grasp (the 3D study's
+  // loops over millions of triples of one contact set): `exact()` returns
+  // the exact grasp and is called only when the semi-static stage cannot
+  // decide or cannot be used.
+  template <class Kernel, class ExactGrasp>
+  static Verdict run_prepared_lazy(const Kernel& kernel, const Grasp3View<filter_number>& fast, ExactGrasp&& exact,
+                                   FilterStats* stats = nullptr) {
     if (stats) ++stats->evaluations;
     try {
       if (semi_static_range_ok(fast)) return verdict(kernel(fast));
       Grasp3View<filter_number> unit = fast;
       if (rescale_to_unit_size(unit) && semi_static_range_ok(unit)) return verdict(kernel(unit));
-      return verdict(kernel(to_grasp3_view<BoundedDouble>(g)));
+      return verdict(kernel(to_grasp3_view<BoundedDouble>(exact())));
     } catch (const Uncertain&) {
     }
     if (stats) ++stats->fallbacks;
-    return Evaluate3<precision::Exact>::run(kernel, g);
+    return Evaluate3<precision::Exact>::run(kernel, exact());
   }
 };
 
