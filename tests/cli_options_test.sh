@@ -163,6 +163,13 @@ check "bench --n=60 honoured" grep -q "^NS benchmark: 60 generic grasps" "$tmp/o
 run reproduce --objects=i --n=5 --mu=3/4 --out="$tmp/study" --threads=1 --no-cache --no-figures
 check "reproduce --opt=value" test "$status" -eq 0
 check "reproduce --out=DIR honoured" test -s "$tmp/study/tables.md"
+refused "reproduce3d --contacts 2" --contacts 2 reproduce3d --contacts 2
+refused "reproduce3d --mu 0" --mu 0 reproduce3d --mu 0
+refused "reproduce3d --objects nope" --objects nope reproduce3d --objects box,nope
+run reproduce3d --objects=box --contacts=6 --triples=40 --crosscheck=10 --qhull-subsample=5 --out="$tmp/study3d" \
+  --threads=1 --no-cache --no-figures
+check "reproduce3d --opt=value" test "$status" -eq 0
+check "reproduce3d --out=DIR honoured" test -s "$tmp/study3d/tables3d.md"
 run corpus sample --object=b --n=5 --seed=3 --mu=3/4 --output="$tmp/s1"
 check "corpus sample --opt=value" test "$status" -eq 0
 run corpus sample --object b --n 5 --seed 3 --mu 3/4 -o "$tmp/s2"

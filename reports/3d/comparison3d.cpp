@@ -55,15 +55,32 @@ void compare_table5(std::ostream& out, const Study3Result& r) {
   }
   std::vector<double> pg, pc, pw;
   for (const PaperTable5Row& p : paper) pg.push_back(p.gjk_s / p.ns_s), pc.push_back(p.zc_s / p.ns_s), pw.push_back(p.zw_s / p.ns_s);
+  const double g = our_ratio(r, "gjk"), z = our_ratio(r, "zc"), w = our_ratio(r, "zw");
   out << "\nThe paper finds NS faster than GJK by " << range_text(pg, 1) << "x, than ZC by " << range_text(pc, 1)
-      << "x and than ZW by " << range_text(pw, 1) << "x. Ours, averaged over the objects: GJK "
-      << fixed_text(our_ratio(r, "gjk"), 1) << "x, ZC " << fixed_text(our_ratio(r, "zc"), 1) << "x, ZW "
-      << fixed_text(our_ratio(r, "zw"), 1) << "x. The order agrees (NS < GJK < ZC < ZW); the gaps are wider here "
-         "because our NS rejects most triples with a few multiplications (a 10-degree cone that misses the "
-         "contact plane ends the test before any slice is built), while the peers always work in R^6 on 48 "
-         "wrenches; the paper's NS also computed the slices of every triple. The paper reports no error counts "
-         "in 3D; ours are in tables3d.md: the peers' errors are nearly all linearization (their pyramids lie "
-         "inside the cones), and ns filtered has none by construction, checked against hull-exact.\n\n";
+      << "x and than ZW by " << range_text(pw, 1) << "x. Ours, averaged over the objects: GJK " << fixed_text(g, 1)
+      << "x, ZC " << fixed_text(z, 1) << "x, ZW " << fixed_text(w, 1) << "x, so the paper's order NS < GJK < ZC < ZW "
+      << (1 < g && g < z && z < w ? "holds here too" : "does not hold here") << ". Our NS rejects most triples with a "
+         "few multiplications (a 10-degree cone that misses the contact plane ends the test before any slice is "
+         "built), while the peers always work in R^6 on 48 wrenches.\n\n";
+  // Errors: the paper reports none in 3D.
+  std::uint64_t given = 0, arithmetic = 0, ns_errors = 0, contradictions = 0;
+  for (const Table5Row& row : r.table5) {
+    contradictions += row.reference_contradictions;
+    for (const Method5& m : row.methods) {
+      if (m.name == "ns") {
+        ns_errors += m.precision == "filtered" ? m.errors : 0;
+        continue;
+      }
+      given += m.errors_given;
+      arithmetic += m.errors_arithmetic;
+    }
+  }
+  out << "The paper reports no error counts in 3D. Here the peers err " << thousands(given + arithmetic)
+      << " times in all (on the triples each ran on): " << thousands(given)
+      << " linearization errors (the exact verdict of the pyramid grasp they were given already differs) and "
+      << thousands(arithmetic) << " arithmetic ones (tolerances, boundary grasps taken for force closure); ns "
+         "filtered errs " << thousands(ns_errors) << " times, and hull-exact contradicts it "
+      << thousands(contradictions) << " times. The counts per object are in tables3d.md.\n\n";
 }
 
 void compare_table6(std::ostream& out, const Study3Result& r) {
@@ -94,16 +111,27 @@ void compare_table6(std::ostream& out, const Study3Result& r) {
     }
     markdown_row(out, cells);
   }
+  double lowest = 1;
+  std::string lowest_object;
+  bool time_below_exec = true;
+  for (const Table6Row& row : r.table6) {
+    if (row.pair_rejection() < lowest) lowest = row.pair_rejection(), lowest_object = row.object;
+    const double t = row.pruned_filtered.time_s > 0 ? row.unpruned_filtered.time_s / row.pruned_filtered.time_s : 0;
+    time_below_exec = time_below_exec && t < row.exec_reduction();
+  }
   out << "\nThe paper cuts the tests " << range_text(pe, 1) << "-fold and the time " << range_text(pt, 1)
       << "-fold; ours: tests " << range_text(oe, 1) << "-fold, time " << range_text(ot, 1)
-      << "-fold. Our pruning checks all three pairs of a triple (the paper's text tests the third contact only "
-         "against the plane), so fewer triples reach the test; on objects whose contacts face each other across "
-         "a centre (a sphere-like object: the plane through two contacts and the centre crosses both cones) "
-         "pair pruning rejects little, and the third-cone check does the work. The time factor is smaller than "
-         "the exec factor because our unpruned test is itself cheap on the triples that pruning removes (they "
-         "fail at the first cone), and the pruned run pays for the pair tests. Pruning is proven safe "
-         "(kernels/3d/pair_pruning.hpp) and the run checks it: the pruned and unpruned force-closure counts "
-         "of the filtered runs are equal on every object.\n";
+      << "-fold. Our pruning drops a triple if any of its three pairs is pruned (the paper's text prunes the pair "
+         "and then tests the third contact against the plane), so fewer triples reach the test. Pair pruning "
+         "rejects least on " << lowest_object << " (" << pct_text(100 * lowest)
+      << "%): where contacts face each other across a centre, the plane through two contacts and the centre "
+         "crosses both cones, and the third-cone check does the work. "
+      << (time_below_exec ? "The time factor is below the exec factor everywhere: the triples that pruning removes "
+                            "are the cheap ones for the unpruned test too (they fail at the first cone), and the "
+                            "pruned run pays for the pair tests. "
+                          : "")
+      << "Pruning is proven safe (kernels/3d/pair_pruning.hpp) and the run checks it: the pruned and unpruned "
+         "force-closure counts of the filtered runs are equal on every object.\n";
 }
 
 }  // namespace
