@@ -51,8 +51,8 @@ int run_reproduce3d(Options& o) {
   const char* const me = "fcstudy reproduce3d";
   Study3Options& s = o.study;
   if (o.quick) {
-    if (o.contacts->count() == 0) s.contacts = kQuickContacts;
-    if (o.triples->count() == 0) s.t5.triples = kQuickTriples;
+    if (!o.contacts || o.contacts->count() == 0) s.contacts = kQuickContacts;
+    if (!o.triples || o.triples->count() == 0) s.t5.triples = kQuickTriples;
     s.t5.crosscheck = kQuickCrosscheck;
     s.t5.slow_subsample = kQuickSlowSubsample;
     s.t5.qhull_subsample = kQuickQhullSubsample;
@@ -97,6 +97,16 @@ int run_reproduce3d(Options& o) {
 }
 
 }  // namespace
+
+int reproduce3d_quick(const std::string& out_dir, int threads, bool figures) {
+  Options o;
+  o.quick = true;
+  o.out_dir = out_dir;
+  o.cache_dir = out_dir + "/cache";
+  o.no_figures = !figures;
+  o.study.threads = threads;
+  return run_reproduce3d(o);
+}
 
 void add_reproduce3d_command(CommandLine& cli) {
   CLI::App* app = cli.add_command(cli.root(), "reproduce3d",

@@ -39,7 +39,7 @@ const char* const kFooter =
 struct Options {
   StudyOptions study;
   std::string out_dir = "reports/out";
-  bool quick = false, no_cache = false, no_figures = false;
+  bool quick = false, no_cache = false, no_figures = false, no_3d = false;
   std::vector<std::string> kernels;
   const CLI::Option* n = nullptr;  // given or not: an explicit --n wins over --quick
   Options() { study.cache_dir = "reports/out/cache"; }
@@ -107,6 +107,8 @@ int run_reproduce(Options& o) {
                static_cast<unsigned long long>(c.exact_evaluations), static_cast<unsigned long long>(c.cache_hits),
                static_cast<unsigned long long>(c.cache_misses), static_cast<unsigned long long>(c.cache_rebuilds),
                static_cast<unsigned long long>(c.rounded_evaluations));
+  // The quick run is the whole reproduction: the 3D study's quick run too.
+  if (o.quick && !o.no_3d) return reproduce3d_quick(o.out_dir + "/3d", options.threads, !o.no_figures);
   return kExitOk;
 }
 
@@ -152,6 +154,8 @@ void add_reproduce_command(CommandLine& cli) {
   app->add_flag("--no-cache", o->no_cache, "compute every exact verdict, keep none")->excludes(cache);
   add_integer(*app, "--repeat", s.timing_passes, 1, 100, "time each kernel R times, keep the best (default 1)", "R");
   app->add_flag("--no-figures", o->no_figures, "skip the SVG figures");
+  app->add_flag("--no-3d", o->no_3d,
+                "with --quick: skip the 3D quick study that otherwise follows\n(reproduce3d --quick into OUT/3d)");
   cli.on_run(app, [o] { return run_reproduce(*o); });
 }
 
