@@ -13,12 +13,9 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-<<<<<<< HEAD
 #include "cli/fuzz_options.hpp"
-=======
 #include "cli/mpi_campaign.hpp"
 #include "cli/mpi_world.hpp"
->>>>>>> python
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "fuzz/campaign.hpp"
