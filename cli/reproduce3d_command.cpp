@@ -10,6 +10,8 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
+#include "corpus/3d/mesh_file3.hpp"
+#include "reports/3d/object3.hpp"
 #include "reports/3d/study3d.hpp"
 #include "reports/3d/study3d_output.hpp"
 
@@ -76,6 +78,10 @@ int run_reproduce3d(Options& o) {
     progress.finish();
     std::fprintf(stderr, "%s: %s\n", me, e.what());
     return kExitBadInput;
+  } catch (const MeshFileError& e) {  // a mesh that cannot be read, or is not closed
+    progress.finish();
+    std::fprintf(stderr, "%s: %s\n", me, e.what());
+    return kExitBadInput;
   }
   std::ostringstream tables;
   write_tables3d(tables, result);
@@ -126,12 +132,17 @@ void add_reproduce3d_command(CommandLine& cli) {
             [o](const std::string& text) {
               o->study.objects = split_commas(text);
               try {
-                study_objects3(o->study.objects, 3, 1);
+                check_object3_names(o->study.objects);
               } catch (const std::invalid_argument& e) {
                 return std::string(e.what());
               }
               return std::string();
             });
+  app->add_option("--mesh", s.mesh_files,
+                  "a closed triangle mesh of your own (OFF, OBJ, STL, PLY; repeatable), read\n"
+                  "exactly and sampled like the built-in objects; alone it replaces them")
+      ->type_name("FILE")
+      ->check(CLI::ExistingFile);
   add_positive_rational(*app, "--mu", s.mu, "friction coefficient, an exact rational (default 1120/6351)");
   o->contacts = add_integer(*app, "--contacts", s.contacts, 3, 5000,
                             "contacts per object (default 400: C(400, 3) = 10,586,800 triples)");

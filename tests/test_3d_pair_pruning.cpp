@@ -149,7 +149,7 @@ struct ContactSet3 {
 std::vector<ContactSet3> safety_sets(std::uint64_t seed) {
   std::vector<ContactSet3> sets;
   const char* const mus[] = {"1120/6351", "1", "3/2"};
-  const std::vector<std::string> names = fc::study_object3_names();
+  const std::vector<std::string> names = fc::stand_in_object3_names();
   for (const fc::Object3Input& o : fc::study_objects3(names, 13, seed))
     for (const char* mu : mus) sets.push_back({o.name + " mu=" + mu, fc::circular_contacts(o, q(mu))});
   sets.push_back({"degenerate", degenerate_set()});

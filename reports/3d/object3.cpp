@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "corpus/3d/builtin_objects3.hpp"
+#include "corpus/3d/mesh_file3.hpp"
+#include "corpus/3d/surface_sampler3.hpp"
 #include "reports/3d/stand_in_objects3.hpp"
 
 namespace fc {
@@ -15,28 +18,58 @@ std::vector<Contact3> circular_contacts(const Object3Input& o, const mpq_class& 
 
 std::vector<std::string> study_object3_names() {
   std::vector<std::string> names;
+  for (const BuiltinObject3& b : builtin_objects3()) names.push_back(b.name);
+  return names;
+}
+
+std::vector<std::string> stand_in_object3_names() {
+  std::vector<std::string> names;
   for (const TriangleMesh3& m : stand_in_meshes3()) names.push_back(m.name);
   return names;
 }
 
-std::vector<Object3Input> study_objects3(const std::vector<std::string>& names, std::size_t n, std::uint64_t seed) {
-  const std::vector<TriangleMesh3> meshes = stand_in_meshes3();
-  std::vector<Object3Input> out;
-  auto add = [&](const TriangleMesh3& m) { out.push_back({m.name, m, stand_in_contacts(m, n, seed)}); };
-  if (names.empty()) {
-    for (const TriangleMesh3& m : meshes) add(m);
-    return out;
-  }
+namespace {
+
+bool is_stand_in(const std::string& name) {
+  for (const std::string& k : stand_in_object3_names())
+    if (k == name) return true;
+  return false;
+}
+
+}  // namespace
+
+void check_object3_names(const std::vector<std::string>& names) {
   for (const std::string& name : names) {
-    const TriangleMesh3* found = nullptr;
-    for (const TriangleMesh3& m : meshes)
-      if (m.name == name) found = &m;
-    if (!found) {
-      std::string known;
-      for (const std::string& k : study_object3_names()) known += (known.empty() ? "" : ", ") + k;
-      throw std::invalid_argument("unknown 3D object '" + name + "' (known: " + known + ")");
+    if (find_object3(name) || is_stand_in(name)) continue;
+    std::string known;
+    for (const std::string& k : study_object3_names()) known += (known.empty() ? "" : ", ") + k;
+    for (const std::string& k : stand_in_object3_names()) known += ", " + k;
+    throw std::invalid_argument("unknown 3D object '" + name + "' (known: " + known +
+                                "; or a mesh file of your own with --mesh FILE)");
+  }
+}
+
+std::vector<Object3Input> study_objects3(const std::vector<std::string>& names, std::size_t n, std::uint64_t seed,
+                                         const std::vector<std::string>& mesh_files) {
+  check_object3_names(names);
+  std::vector<std::string> chosen = names;
+  if (chosen.empty() && mesh_files.empty()) chosen = study_object3_names();
+  std::vector<Object3Input> out;
+  for (const std::string& name : chosen) {
+    if (is_stand_in(name)) {
+      for (const TriangleMesh3& m : stand_in_meshes3())
+        if (m.name == name) out.push_back({name, m, stand_in_contacts(m, n, seed)});
+      continue;
     }
-    add(*found);
+    TriangleMesh3 m = load_object3(name);
+    std::vector<SurfaceContact3> contacts = sample_contacts(m, n, seed);
+    out.push_back({name, std::move(m), std::move(contacts)});
+  }
+  for (const std::string& path : mesh_files) {
+    TriangleMesh3 m = read_mesh_file(path);
+    std::vector<SurfaceContact3> contacts = sample_contacts(m, n, seed);
+    std::string name = m.name;
+    out.push_back({std::move(name), std::move(m), std::move(contacts)});
   }
   return out;
 }

@@ -27,14 +27,24 @@ struct Object3Input {
 std::vector<Contact3> circular_contacts(const Object3Input& o, const mpq_class& mu);
 
 // The objects of the study, each with `n` contacts sampled with `seed`:
-// those named in `names` (empty: all), in that order. Throws
-// std::invalid_argument naming the known objects for an unknown name.
-//
-// This is the one function that decides which objects the study runs on;
-// for now it serves the stand-in polyhedra (stand_in_objects3.hpp).
-std::vector<Object3Input> study_objects3(const std::vector<std::string>& names, std::size_t n, std::uint64_t seed);
+// those named in `names`, in that order, then one a mesh file of
+// `mesh_files` (named after the file's stem); both empty: the six built-in
+// objects. A built-in object (corpus/3d/builtin_objects3.hpp) or a mesh file
+// is read exactly and sampled by area (sample_contacts); a stand-in polyhedron
+// (reports/3d/stand_in_objects3.hpp, for tests) by its own sampler. Throws
+// std::invalid_argument naming the known objects for an unknown name, and
+// MeshFileError for a mesh that cannot be read or is not closed.
+std::vector<Object3Input> study_objects3(const std::vector<std::string>& names, std::size_t n, std::uint64_t seed,
+                                         const std::vector<std::string>& mesh_files = {});
 
-// The names study_objects3 accepts, in its default order.
+// The built-in objects' names, the study's default, in order.
 std::vector<std::string> study_object3_names();
+
+// The stand-in polyhedra's names (octahedron, box, octasphere).
+std::vector<std::string> stand_in_object3_names();
+
+// Throws std::invalid_argument, naming the known objects, unless every name
+// is a built-in object or a stand-in. Reads nothing.
+void check_object3_names(const std::vector<std::string>& names);
 
 }  // namespace fc

@@ -15,7 +15,7 @@ Study3Result run_study3d(const Study3Options& options, const Study3Callbacks& cb
   Study3Result r;
   r.options = options;
   r.threads = resolve_thread_count(options.threads);
-  r.objects = study_objects3(options.objects, options.contacts, options.seed);
+  r.objects = study_objects3(options.objects, options.contacts, options.seed, options.mesh_files);
   Table5Options t5 = options.t5;
   t5.seed = options.seed;
   t5.threads = options.threads;

@@ -19,7 +19,8 @@
 namespace fc {
 
 struct Study3Options {
-  std::vector<std::string> objects;  // empty: every study object
+  std::vector<std::string> objects;     // empty (and no mesh_files): the six built-in objects
+  std::vector<std::string> mesh_files;  // a user's own meshes, after `objects`
   mpq_class mu = mpq_class(1120, 6351);
   std::size_t contacts = 400;  // C(400, 3) = 10,586,800 triples for Table VI
   std::uint64_t seed = 1;      // contacts and triples
