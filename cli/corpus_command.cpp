@@ -219,24 +219,6 @@ int gen_command(const GenArgs& g) {
       if ((++done & 0xff) == 0) progress.update(done);
     }
   }
-  for (const std::string& name : g.n_families) {
-    const NFamily f = *parse_n_family(name, nullptr);
-    *out.out << "# fcstudy corpus gen: N-contact family " << name << ", N " << g.contacts[0] << ".." << g.contacts[1]
-             << ", seed " << seed << ", grasps 0.." << n - 1
-             << (expected ? ", expected verdict from hull-exact" : "") << '\n';
-    for (std::uint64_t i = 0; i < n; ++i) {
-      Grasp grasp;
-      NGrasp many = n_family_grasp(f, seed, i, g.contacts[0], g.contacts[1]);
-      grasp.many = std::make_shared<const NGrasp>(std::move(many));
-      if (reference) {
-        NGrasp stated = *grasp.many;
-        stated.expected = reference->classify(grasp) == Verdict::ForceClosure;
-        grasp.many = std::make_shared<const NGrasp>(std::move(stated));
-      }
-      write_grasp_line(*out.out, grasp);
-      if ((++done & 0xff) == 0) progress.update(done);
-    }
-  }
   progress.update(total);
   progress.finish();
   return out.finish(me) ? kExitOk : kExitFailure;

@@ -198,4 +198,11 @@ check "fuzz report unknown kernel" test "$status" -eq 2
 run frobnicate
 check "unknown command" test "$status" -eq 2
 
+# corpus gen writes each N-contact family once: --n grasp lines a family.
+run corpus gen --n-family n-generic,n-line --n 7 --seed 3 --contacts 3,9 -o "$tmp/n.grasps"
+check "corpus gen --n-family" test "$status" -eq 0
+check "corpus gen --n-family: n lines a family" test "$(grep -c '^n ' "$tmp/n.grasps")" -eq 14
+run classify --kernel ns-n --precision exact "$tmp/n.grasps"
+check "classify ns-n on generated N-contact lines" test "$(printf '%s\n' "$out" | grep -c '^[01]$')" -eq 14
+
 finish cli
