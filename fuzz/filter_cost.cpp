@@ -8,43 +8,18 @@
 #include "kernels/gjk/gjk.hpp"
 #include "kernels/llc/llc.hpp"
 #include "kernels/ns/ns.hpp"
-#include "support/timing.hpp"
+#include "fuzz/prepared_cost.hpp"
 
 namespace fc {
 
 namespace {
 
-// Best of three passes of `pass`, in ns per grasp.
-template <class Pass>
-double best_ns(std::size_t n, Pass&& pass) {
-  const double best = best_of(3, pass).best_seconds;
-  return n ? best * 1e9 / static_cast<double>(n) : 0;
-}
-
 template <class Kernel>
 FilterCost measure(const Kernel& kernel, const std::vector<Grasp>& grasps) {
   using Filter = Evaluate<precision::Filtered>;
-  std::vector<ConeGrasp<double>> as_double;
-  std::vector<ConeGrasp<Filter::filter_number<Kernel>>> as_filter;
-  for (const Grasp& g : grasps) {
-    as_double.push_back(to_cone_grasp<double>(g));
-    as_filter.push_back(to_cone_grasp<Filter::filter_number<Kernel>>(g));
-  }
-  FilterCost c;
-  c.double_ns = best_ns(grasps.size(), [&] {
-    std::size_t fc = 0;
-    for (const auto& g : as_double) fc += kernel(g);
-    return fc;
-  });
-  c.filtered_ns = best_ns(grasps.size(), [&] {
-    std::size_t fc = 0;
-    FilterStats stats;
-    for (std::size_t i = 0; i < grasps.size(); ++i)
-      fc += Filter::run_prepared(kernel, as_filter[i], grasps[i], &stats) == Verdict::ForceClosure;
-    c.filter = stats;
-    return fc;
-  });
-  return c;
+  return measure_prepared_cost<Filter>(
+      kernel, grasps, [](const Grasp& g) { return to_cone_grasp<double>(g); },
+      [](const Grasp& g) { return to_cone_grasp<Filter::filter_number<Kernel>>(g); });
 }
 
 struct Entry {
