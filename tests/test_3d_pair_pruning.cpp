@@ -242,3 +242,43 @@ TEST_CASE("pair pruning drops no force-closure triple (all triples, exact)", "[3
   CHECK(force_closure > 100);
   CHECK(dropped > 0);
 }
+
+TEST_CASE("pair pruning drops no force-closure triple on the quick study's sets (all triples, filtered)",
+          "[3d][pruning]") {
+  // The sets `reproduce3d --quick` runs Table VI on: the six built-in meshes,
+  // 80 contacts each sampled with seed 1, mu = 1120/6351. The filtered
+  // build's verdicts are exact (certified, exact fallback), so this is the
+  // pruned test against the unpruned exact verdict on every one of the
+  // 6 x C(80, 3) triples.
+  const mpq_class mu(1120, 6351);
+  std::uint64_t triples = 0, force_closure = 0, dropped = 0;
+  for (const fc::Object3Input& o : fc::study_objects3({}, 80, 1)) {
+    INFO(o.name);
+    const std::vector<Contact3> c = fc::circular_contacts(o, mu);
+    const std::size_t n = c.size();
+    std::vector<std::vector<bool>> kept(n, std::vector<bool>(n, false));
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        kept[i][j] = kept[j][i] = fc::pair_kept(fc::evaluate_pair3<fc::precision::Filtered>(c[i], c[j]));
+    std::uint64_t object_fc = 0;
+    fc::for_each_triple(n, [&](std::size_t i, std::size_t j, std::size_t k) {
+      const fc::Grasp3 g = grasp_of(c, i, j, k);
+      const bool unpruned = fc::evaluate3<fc::precision::Filtered>(fc::Ns3Kernel{}, g) == fc::Verdict::ForceClosure;
+      ++triples;
+      if (!unpruned) return;
+      ++object_fc;
+      const bool reaches = kept[i][j] && kept[i][k] && kept[j][k] &&
+                           fc::evaluate3<fc::precision::Filtered>(fc::ThirdConeCrossesPlane{}, g) ==
+                               fc::Verdict::ForceClosure;
+      INFO("triple " << i << " " << j << " " << k);
+      CHECK(reaches);
+      dropped += !reaches;
+    });
+    CHECK(object_fc > 0);
+    force_closure += object_fc;
+  }
+  std::printf("pruning safety on the quick sets: %llu triples, %llu force closure, %llu dropped\n",
+              static_cast<unsigned long long>(triples), static_cast<unsigned long long>(force_closure),
+              static_cast<unsigned long long>(dropped));
+  CHECK(triples == 6 * 82160);
+}
