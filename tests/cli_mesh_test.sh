@@ -83,4 +83,17 @@ printf '0 0 0 0 0 0\n' >"$tmp/bad.contacts3"
 run corpus3d triples --contacts "$tmp/bad.contacts3" --all
 check "bad contacts: exit 2, file:line: reason" test "$status" -eq 2 -a "$err" != "${err#*bad.contacts3:1: zero normal}"
 
+# reproduce3d on a user's own mesh (--mesh), and a bad one refused.
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$tmp/tet.off"
+run reproduce3d --mesh "$tmp/tet.off" --contacts 12 --triples 300 --crosscheck 50 --slow-subsample 50 \
+  --qhull-subsample 3 --no-cache --no-figures --out "$tmp/r3"
+check "reproduce3d --mesh: exit 0" test "$status" -eq 0
+check "reproduce3d --mesh: the object is named after the file" grep -q "^| tet " "$tmp/r3/tables3d.md"
+check "reproduce3d --mesh: only that object" test "$(grep -c '^| elephant ' "$tmp/r3/tables3d.md")" -eq 0
+printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n' >"$tmp/open.off"
+run reproduce3d --quick --mesh "$tmp/open.off" --out "$tmp/r3bad"
+check "reproduce3d --mesh open mesh: exit 2 naming the file" test "$status" -eq 2 -a "$err" != "${err#*open.off: }"
+run reproduce3d --objects elephant,nosuch --out "$tmp/r3bad"
+check "reproduce3d unknown object: exit 2" test "$status" -eq 2 -a "$err" != "${err#*nosuch}"
+
 finish cli_mesh
