@@ -167,7 +167,7 @@ void add_bench3d_command(CommandLine& cli) {
               "generic grasps the fast kernels are timed on (default " + std::to_string(o->n) + ")");
   add_positive_double(*app, "--slow-seconds", o->slow_seconds,
                       "time budget of each slow kernel (exact, LPs, Qhull), > 0 (default 3)");
-  add_seed(*app, o->seed, "grasp seed (default 1)");
+  add_seed(*app, o->seed, "grasp seed");
   add_integer(*app, "--facets", o->facets, 3, 1024, "edges of the peers' inscribed pyramids (default 16)");
   add_path(*app, "--json", o->json_path, "FILE", "also write the rows as JSON to FILE (default: no JSON file)");
   add_path(*app, "--csv", o->csv_path, "FILE", "also write the rows as CSV to FILE (default: no CSV file)");

@@ -154,7 +154,7 @@ void add_reproduce3d_command(CommandLine& cli) {
               "triples a slow peer (> 2 us a test) runs on (default 100,000)");
   add_integer(*app, "--qhull-subsample", s.t5.qhull_subsample, 1, 100000000,
               "triples qhull runs on if slow (default 500: it takes 10-100 ms a test)");
-  add_seed(*app, s.seed, "seed of the contacts and triples (default 1)");
+  add_seed(*app, s.seed, "seed of the contacts and triples");
   add_threads(*app, s.threads);
   add_integer(*app, "--repeat", s.t6.passes, 1, 100, "time each Table VI run R times, keep the best (default 1)", "R");
   CLI::Option* cache = add_path(*app, "--cache", o->cache_dir, "DIR",
