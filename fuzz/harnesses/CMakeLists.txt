@@ -21,6 +21,7 @@ set(FC_FUZZ_COMMON_OPTIONS
 add_library(fc_fuzz_support STATIC
   ${PROJECT_SOURCE_DIR}/corpus/grasps_io.cpp
   ${PROJECT_SOURCE_DIR}/corpus/line_reader.cpp
+  ${PROJECT_SOURCE_DIR}/corpus/n/n_grasp_line.cpp
   ${PROJECT_SOURCE_DIR}/corpus/rational_text.cpp
   ${PROJECT_SOURCE_DIR}/predicates/nearest_double.cpp)
 target_include_directories(fc_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
