@@ -20,6 +20,7 @@
 #include "corpus/degenerate_corpus.hpp"
 #include "kernels/registry.hpp"
 #include "reports/precision_sweep.hpp"
+#include "support/integer_text.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -371,10 +372,11 @@ TEST_CASE("sweep writers: CSV rows, JSON, one SVG polyline a family, zero below 
     const fc::SweepPoint& p = fam.points[(i - 1) % 3];
     CHECK(f[0] == "ns");
     CHECK(f[1] == fam.name);
-    CHECK(std::stoi(f[2]) == p.bits);
-    CHECK(std::stoull(f[5]) == p.errors);
+    const auto count = [&](std::size_t k) { return fc::parse_integer<std::uint64_t>(f[k]).value_or(~0ull); };
+    CHECK(fc::parse_integer<int>(f[2]) == p.bits);
+    CHECK(count(5) == p.errors);
     CHECK(std::stod(f[6]) == Approx(static_cast<double>(p.errors) / 24.0));
-    CHECK(std::stoull(f[5]) == std::stoull(f[7]) + std::stoull(f[8]) + std::stoull(f[9]));
+    CHECK(count(5) == count(7) + count(8) + count(9));
   }
 
   std::ostringstream json;
