@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "kernels/3d/registry3.hpp"
+#include "kernels/n/registry_n.hpp"
 #include "kernels/registry.hpp"
 #include "support/csv.hpp"
 
@@ -12,24 +13,32 @@ namespace fc::cli {
 
 namespace {
 
-// Each catalogue with the command that runs its kernels: the planar ones
-// (`classify`, .grasps) and the spatial ones (`classify3d`, .grasps3).
+// Each catalogue with the command that runs its kernels and the grasps it
+// takes: the planar three-contact ones (`classify`, .grasps), the spatial
+// ones (`classify3d`, .grasps3) and the N-contact ones (`classify`, `n` lines
+// of .grasps, and three-contact lines as N = 3). Names recur across
+// catalogues (hull-exact, qhull, lp), so a row is named by name, command and
+// contacts together.
 struct Catalogue {
   const char* command;
+  const char* contacts;  // "3" or "N"
   const char* title;
   const std::vector<KernelInfo>& kernels;
 };
 
 int list_kernels(bool csv) {
   const Catalogue catalogues[] = {
-      {"classify", "Planar three-contact kernels (fcstudy classify, .grasps)", kernel_catalog()},
-      {"classify3d", "Spatial three-contact kernels (fcstudy classify3d, .grasps3)", kernel3_catalog()},
+      {"classify", "3", "Planar three-contact kernels (fcstudy classify, .grasps)", kernel_catalog()},
+      {"classify3d", "3", "Spatial three-contact kernels (fcstudy classify3d, .grasps3)", kernel3_catalog()},
+      {"classify", "N", "Planar N-contact kernels (fcstudy classify, `n` lines of .grasps; three-contact lines as N = 3)",
+       n_kernel_catalog()},
   };
   if (csv) {
-    write_csv_row(std::cout, {"name", "precisions", "source", "summary", "blind_spot", "command"});
+    write_csv_row(std::cout, {"name", "precisions", "source", "summary", "blind_spot", "command", "contacts"});
     for (const Catalogue& c : catalogues)
       for (const KernelInfo& k : c.kernels)
-        write_csv_row(std::cout, {k.name, precision_list(k), k.source, k.summary, k.blind_spot, c.command});
+        write_csv_row(std::cout,
+                      {k.name, precision_list(k), k.source, k.summary, k.blind_spot, c.command, c.contacts});
     std::cout.flush();
     return std::cout ? kExitOk : kExitFailure;
   }

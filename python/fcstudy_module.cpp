@@ -18,6 +18,7 @@
 #include "grasp_arrays.hpp"
 #include "grasp_files.hpp"
 #include "kernels/3d/registry3.hpp"
+#include "kernels/n/registry_n.hpp"
 #include "kernels/registry.hpp"
 #include "predicates/config.hpp"
 #include "support/parallel.hpp"
@@ -110,14 +111,15 @@ std::vector<std::string> split_list(const std::string& text) {
 // The catalogues as `fcstudy kernels` lists them, one dict a kernel.
 py::list kernels() {
   py::list out;
-  auto add = [&](const std::vector<KernelInfo>& catalog, const char* command, int dim) {
+  auto add = [&](const std::vector<KernelInfo>& catalog, const char* command, int dim, const char* contacts) {
     for (const KernelInfo& k : catalog)
-      out.append(py::dict("name"_a = k.name, "dim"_a = dim, "command"_a = command, "summary"_a = k.summary,
-                          "source"_a = k.source, "precisions"_a = split_list(precision_list(k)),
-                          "limits"_a = k.blind_spot));
+      out.append(py::dict("name"_a = k.name, "dim"_a = dim, "command"_a = command, "contacts"_a = contacts,
+                          "summary"_a = k.summary, "source"_a = k.source,
+                          "precisions"_a = split_list(precision_list(k)), "limits"_a = k.blind_spot));
   };
-  add(kernel_catalog(), "classify", 2);
-  add(kernel3_catalog(), "classify3d", 3);
+  add(kernel_catalog(), "classify", 2, "3");
+  add(kernel3_catalog(), "classify3d", 3, "3");
+  add(n_kernel_catalog(), "classify", 2, "N");
   return out;
 }
 

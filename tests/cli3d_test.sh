@@ -97,6 +97,6 @@ assert len(rows) == len(table) == 11, (len(rows), len(table))
 assert rows[0]["kernel"] == "ns" and rows[0]["precision"] == "double" and rows[0]["ratio_to_ns_double"] == 1
 ' "$tmp/b.json" "$tmp/b.csv"
 run kernels --csv
-check "kernels lists the 3D lp" grep -q "^lp,.*,classify3d$" "$tmp/out"
+check "kernels lists the 3D lp" grep -q "^lp,.*,classify3d,3$" "$tmp/out"
 
 finish cli3d

@@ -222,13 +222,15 @@ assert [(r[0], r[1], int(r[2]), int(r[5])) for r in rows[1:]] == \
 ' "$tmp/bench.csv" "$tmp/bench.json"
 "$bin" kernels >"$tmp/kernels.txt"
 "$bin" kernels --csv >"$tmp/kernels.csv"
-check "kernels csv: one row a kernel, six fields, names as listed" python3 -c '
+check "kernels csv: one row a kernel, seven fields, names as listed" python3 -c '
 import csv, sys
 rows = list(csv.reader(open(sys.argv[1], newline="")))
 names = [l.split()[0] for l in open(sys.argv[2]) if l[0] not in " \n" and not l.startswith(("Planar ", "Spatial "))]
-assert rows[0] == ["name", "precisions", "source", "summary", "blind_spot", "command"], rows[0]
-assert all(len(r) == 6 for r in rows), [r for r in rows if len(r) != 6]
+assert rows[0] == ["name", "precisions", "source", "summary", "blind_spot", "command", "contacts"], rows[0]
+assert all(len(r) == 7 for r in rows), [r for r in rows if len(r) != 7]
 assert {r[5] for r in rows[1:]} == {"classify", "classify3d"}
+assert {r[6] for r in rows[1:]} == {"3", "N"} and ["ns-n", "classify", "N"] in [[r[0], r[5], r[6]] for r in rows]
+assert len({(r[0], r[5], r[6]) for r in rows[1:]}) == len(rows) - 1  # name, command, contacts name a row
 assert [r[0] for r in rows[1:]] == names, ([r[0] for r in rows[1:]], names)
 assert any("," in r[1] for r in rows[1:])  # a quoted field with a comma read back whole
 ' "$tmp/kernels.csv" "$tmp/kernels.txt"

@@ -93,7 +93,7 @@ for kernel in bm llc gjk liu zc zw hull-exact qhull ccd; do
   check "kernels lists $kernel" grep -q "^$kernel " "$tmp/out"
 done
 run kernels --csv
-check "kernels csv header" test "$(head -n1 "$tmp/out")" = "name,precisions,source,summary,blind_spot,command"
+check "kernels csv header" test "$(head -n1 "$tmp/out")" = "name,precisions,source,summary,blind_spot,command,contacts"
 run --version
 check "version" grep -q "fcstudy" "$tmp/out"
 run bench --n 2000 --slow-n 200 --json "$tmp/bench.json"

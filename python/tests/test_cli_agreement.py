@@ -73,7 +73,7 @@ def test_kernels_match_cli_listing():
     import csv, io
     rows = list(csv.DictReader(io.StringIO(out)))
     ks = fcstudy.kernels()
-    assert [(k["name"], k["command"]) for k in ks] == [(r["name"], r["command"]) for r in rows]
+    assert [(k["name"], k["command"], k["contacts"]) for k in ks] == [(r["name"], r["command"], r["contacts"]) for r in rows]
     for k, r in zip(ks, rows):
         assert ", ".join(k["precisions"]) == r["precisions"]
         assert k["limits"] == r["blind_spot"] and k["summary"] == r["summary"] and k["source"] == r["source"]
