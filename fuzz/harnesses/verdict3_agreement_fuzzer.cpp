@@ -126,6 +126,28 @@ bool holds_numbers(const fc::Grasp3& g, const fc::fuzz::DecodedGrasp3Line& d) {
   return !g.expected;
 }
 
+// Text-mode lines may state numbers like 1e99999 (330,000 bits): their
+// exact verdicts are right but take minutes under the sanitizers, past the
+// harness's timeout, and say nothing the reader checks and the `scaled`
+// families (powers of two up to 2^+-700, in binary mode and in campaigns)
+// do not. So the kernels run only on grasps whose every numerator and
+// denominator has at most this many bits; the reader is checked on all.
+constexpr std::size_t kMaxKernelBits = 4096;
+
+bool small_enough_for_kernels(const fc::Grasp3& g) {
+  auto fits = [](const mpq_class& q) {
+    return mpz_sizeinbase(q.get_num_mpz_t(), 2) <= kMaxKernelBits &&
+           mpz_sizeinbase(q.get_den_mpz_t(), 2) <= kMaxKernelBits;
+  };
+  auto fits3 = [&](const fc::Vec3Q& v) { return fits(v[0]) && fits(v[1]) && fits(v[2]); };
+  for (const fc::Contact3& c : g.contacts) {
+    if (!fits3(c.p) || !fits3(c.n) || !fits(c.mu)) return false;
+    for (const fc::Vec3Q& e : c.edges)
+      if (!fits3(e)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -147,7 +169,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (d.text_mode) {
     // The reader alone decides; a refusal must still say why.
     require(g || blank || !why.empty(), "the reader rejected a line without a reason");
-    if (g) (void)check_both_kernels(*g, d.mpfr_bits);
+    if (g && small_enough_for_kernels(*g)) (void)check_both_kernels(*g, d.mpfr_bits);
     current_line = nullptr;
     return 0;
   }
