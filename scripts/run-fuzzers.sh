@@ -97,7 +97,11 @@ for h in "${harnesses[@]}"; do
   cp "$root/corpus/fuzz_seeds/$h/"* "$dir/corpus/"
   log="$dir/fuzz.log"
   echo "run-fuzzers: $h for ${seconds} s x $jobs job(s); log $log"
-  args=(-max_total_time="$seconds" -timeout="$(timeout_s "$h")" -rss_limit_mb=2048
+  # A unit slower than libFuzzer's default 10 s but under the harness's
+  # timeout is not a finding (exact arithmetic on large inputs, a loaded
+  # machine): it would leave a slow-unit artifact and fail the run, so the
+  # slow-unit report starts at the timeout, where the timeout itself fails.
+  args=(-max_total_time="$seconds" -timeout="$(timeout_s "$h")" -report_slow_units="$(timeout_s "$h")" -rss_limit_mb=2048
         -max_len="$(max_len "$h")" -dict="$root/corpus/fuzz_seeds/$(dict "$h")"
         -artifact_prefix="$dir/artifacts/" -print_final_stats=1)
   status=0

@@ -126,7 +126,8 @@ bool holds_numbers(const fc::Grasp3& g, const fc::fuzz::DecodedGrasp3Line& d) {
   return !g.expected;
 }
 
-// Text-mode lines may state numbers like 1e99999 (330,000 bits): their
+// A line may state numbers like 1e99999 (330,000 bits; text mode, or the
+// binary mode's extreme exponents): their
 // exact verdicts are right but take minutes under the sanitizers, past the
 // harness's timeout, and say nothing the reader checks and the `scaled`
 // families (powers of two up to 2^+-700, in binary mode and in campaigns)
@@ -181,6 +182,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   require(g.has_value(), "the reader rejected a valid line: " + why);
   require(holds_numbers(*g, d), "the reader's grasp differs from the numbers the line states");
+  if (!small_enough_for_kernels(*g)) {
+    current_line = nullptr;
+    return 0;
+  }
 
   const Verdict exact = check_both_kernels(*g, d.mpfr_bits);
 
