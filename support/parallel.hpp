@@ -37,7 +37,8 @@ inline int resolve_thread_count(int requested) {
 
 template <class Body, class Tick>
 std::uint64_t parallel_sum(std::size_t items, int threads, Body&& body, Tick&& tick) {
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(std::min<std::size_t>(items, 1 << 16))));
+  // threads <= 0 means all hardware threads, as everywhere else.
+  threads = std::max(1, std::min<int>(resolve_thread_count(threads), static_cast<int>(std::min<std::size_t>(items, 1 << 16))));
   std::exception_ptr error;
   std::mutex error_mutex;
   std::atomic<bool> failed{false};
