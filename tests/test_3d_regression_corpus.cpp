@@ -12,18 +12,6 @@
 #include "kernels/3d/registry3.hpp"
 #include "test_support.hpp"
 
-namespace {
-
-std::vector<std::string> regression_files3() {
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(FC_REGRESSION_DIR))
-    if (e.path().extension() == ".grasps3") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-}  // namespace
-
 TEST_CASE("every 3D regression grasp gets its exact verdict from every exact-capable 3D build", "[3d][regression]") {
   using Kind = fc::PrecisionChoice::Kind;
   struct Build {
@@ -33,7 +21,7 @@ TEST_CASE("every 3D regression grasp gets its exact verdict from every exact-cap
   const Build builds[] = {{"hull-exact", Kind::Exact}, {"ns", Kind::Exact},       {"ns", Kind::Filtered},
                           {"ns", Kind::Interval},      {"ns-hom", Kind::Exact},   {"ns-hom", Kind::Filtered},
                           {"ns-hom", Kind::Interval}};
-  const std::vector<std::string> files = regression_files3();
+  const std::vector<std::string> files = fc::test::regression_files(".grasps3");
   REQUIRE(!files.empty());
   for (const std::string& file : files) {
     const fc::ReadResult3 r = fc::read_grasps3_file(file);

@@ -44,10 +44,9 @@ TEST_CASE("ns-n on three contacts equals ns-hom on every three-contact corpus", 
     INFO("corpus family " << f.name);
     for (std::uint64_t i = 0; i < 300; ++i, ++count) check_ns_n_equals_ns_hom(fc::corpus_grasp(spec, seed, i));
   }
-  for (const auto& e : std::filesystem::directory_iterator(FC_REGRESSION_DIR)) {
-    if (e.path().extension() != ".grasps") continue;
-    const fc::ReadResult r = fc::read_grasps_file(e.path().string());
-    INFO(e.path().string());
+  for (const std::string& file : fc::test::regression_files(".grasps")) {
+    const fc::ReadResult r = fc::read_grasps_file(file);
+    INFO(file);
     REQUIRE(r.ok());
     for (const fc::GraspLine& l : r.grasps) {
       INFO("line " << l.line_number);

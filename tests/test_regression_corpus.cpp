@@ -10,18 +10,6 @@
 #include "kernels/registry.hpp"
 #include "test_support.hpp"
 
-namespace {
-
-std::vector<std::string> regression_files() {
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(FC_REGRESSION_DIR))
-    if (e.path().extension() == ".grasps") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-}  // namespace
-
 TEST_CASE("every regression grasp gets its exact verdict from every exact-capable build", "[regression]") {
   using Kind = fc::PrecisionChoice::Kind;
   // The builds that must be right on every input: the exact and filtered
@@ -37,7 +25,7 @@ TEST_CASE("every regression grasp gets its exact verdict from every exact-capabl
                           {"ns", Kind::Interval},      {"ns-hom", Kind::Exact},    {"ns-hom", Kind::Filtered},
                           {"ns-hom", Kind::Interval},  {"bm", Kind::Exact},        {"bm", Kind::Filtered},
                           {"bm", Kind::Interval}};
-  const std::vector<std::string> files = regression_files();
+  const std::vector<std::string> files = fc::test::regression_files(".grasps");
   REQUIRE(files.size() >= 10);
   std::size_t grasps = 0;
   for (const std::string& file : files) {

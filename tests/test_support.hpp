@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "corpus/grasp.hpp"
 #include "corpus/grasps_io.hpp"
@@ -102,6 +104,16 @@ inline bool reader_accepts(const Grasp& g) {
   std::string text = line.str();
   if (!text.empty() && text.back() == '\n') text.pop_back();
   return parse_grasp_line(text).has_value();
+}
+
+// The files of the regression corpus (corpus/regression) with this extension
+// (".grasps", ".grasps3"), sorted, so every test walks them in one order.
+inline std::vector<std::string> regression_files(const std::string& extension) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(FC_REGRESSION_DIR))
+    if (e.path().extension() == extension) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace fc::test
