@@ -61,6 +61,7 @@ struct CampaignArgs {
   const CLI::Option* kernel = nullptr;     // given or not
   const CLI::Option* precision = nullptr;  // given or not
   const CLI::Option* facets = nullptr;     // given or not
+  const CLI::Option* recheck = nullptr;    // given or not
 };
 
 struct MergeArgs {
@@ -86,6 +87,10 @@ int campaign(CampaignArgs& a) {
     std::fprintf(stderr, "%s: --facets is for spatial campaigns (--dim 3)\n", me);
     return kExitBadInput;
   }
+  if (a.recheck->count() > 0 && !c.fast_reference()) {
+    std::fprintf(stderr, "%s: --recheck-share is for --reference %s (planar)\n", me, kFastReference);
+    return kExitBadInput;
+  }
   const CampaignDimension& dim = campaign_dimension(c.dimension);
   std::string why;
   if (!resolve_fuzz_names(dim, a.families, c.families, {c.kernel, c.reference}, why)) {
@@ -98,7 +103,7 @@ int campaign(CampaignArgs& a) {
   const bool expect_none = a.expect_none;
   try {  // the registry's refusals are usage errors, found before any file is written
     dim.check_build(c.kernel, c.precision, c.options);
-    dim.check_build(c.reference, PrecisionChoice{PrecisionChoice::Kind::Exact}, c.options);
+    dim.check_build(c.reference, c.reference_precision(), c.options);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "%s: %s\n", me, e.what());
     return kExitBadInput;
@@ -199,7 +204,15 @@ void add_fuzz_command(CommandLine& cli) {
            "checkpoint, disagreements.grasps, shrunk.grasps (.grasps3\n"
            "with --dim 3), summary.json, summary.txt");
   add_fuzz_kernel(*fuzz, "--reference", c.reference,
-                  "the exact kernel to trust (default " + c.reference + "; ns-hom is faster)");
+                  "the exact kernel to trust (default " + c.reference + "; ns-hom is faster);\n" +
+                      std::string(kFastReference) + ", planar: the fast reference, run at precision\n"
+                      "filtered (certified), " + kRecheckReference + " rechecking every disagreement\n"
+                      "and a seeded sample (--recheck-share)");
+  a->recheck = add_integer(*fuzz, "--recheck-share", c.recheck_share, 0, std::uint64_t(1) << 40,
+              "with --reference " + std::string(kFastReference) + ": " + kRecheckReference +
+                  " also rechecks 1 grasp in N, seeded,\n0 for the disagreements only (default " +
+                  std::to_string(c.recheck_share) + ")",
+              "N");
   a->facets = add_integer(*fuzz, "--facets", c.options.facets, kMinPyramidFacets, kMaxPyramidFacets,
                           "--dim 3, the 6D peers: edges of a circular cone's inscribed\n"
                           "pyramid, " + std::to_string(kMinPyramidFacets) + " to " +

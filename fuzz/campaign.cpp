@@ -93,6 +93,22 @@ Json tally_json(const FamilyTally& t, Json fields = Json::object()) {
   return fields;
 }
 
+// The fast reference's counts (after tally_json's), for campaigns that have one.
+Json with_reference_counts(const CampaignConfig& c, const FamilyTally& t, Json fields) {
+  if (!c.fast_reference()) return fields;
+  fields["span_decided"] = t.span_decided;
+  fields["hull_exact_rechecks"] = t.rechecks;
+  fields["recheck_span_wrong"] = t.recheck_wrong;
+  return fields;
+}
+
+// How the summaries and finding files name the reference.
+std::string reference_phrase(const CampaignConfig& c) {
+  if (!c.fast_reference()) return c.reference + " (exact)";
+  return c.reference + " (filtered, certified; " + kRecheckReference + " rechecks every disagreement and 1 in " +
+         std::to_string(c.recheck_share) + " grasps)";
+}
+
 }  // namespace
 
 CampaignFiles CampaignFiles::in(const std::string& dir, const std::string& checkpoint, Dimension dimension) {
@@ -141,7 +157,7 @@ void write_finding_file(const CampaignState& s, bool disagreements, const std::v
 std::string findings_header(const CampaignConfig& c, const char* what) {
   const std::string spatial = c.dimension == Dimension::Spatial ? "spatial " : "";
   return "# fcstudy fuzz " + spatial + std::string(what) + ": kernel " + c.kernel + ", precision " + c.precision.name() +
-         ", against " + c.reference + " (exact); seed " + std::to_string(c.seed) + ", n " + std::to_string(c.n) +
+         ", against " + reference_phrase(c) + "; seed " + std::to_string(c.seed) + ", n " + std::to_string(c.n) +
          " per family; the last token is the exact verdict\n";
 }
 
@@ -150,7 +166,8 @@ CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& file
   // Refuse a bad kernel, precision or reference before touching any file.
   const CampaignDimension& dim = campaign_dimension(config.dimension);
   dim.check_build(config.kernel, config.precision, config.options);
-  dim.check_build(config.reference, kExact, config.options);
+  dim.check_build(config.reference, config.reference_precision(), config.options);
+  if (config.fast_reference()) dim.check_build(kRecheckReference, kExact, config.options);
   if (config.families.empty()) throw std::invalid_argument("a campaign needs at least one family");
   const std::unique_ptr<CampaignBuilds> builds = dim.builds(config);
 
@@ -186,6 +203,9 @@ CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& file
       FamilyTally batch;
       for (std::uint64_t i = 0; i < count; ++i) {
         const GraspOutcome& o = outcomes[i];
+        batch.span_decided += o.span_decided;
+        batch.rechecks += o.rechecked;
+        batch.recheck_wrong += o.reference_wrong;
         if (!batch.count(o.got, o.exact, o.filter)) continue;  // o.line is set exactly for these
         batch.input_rounding += o.input_rounding;
         const char* cause = config.precision.kind != PrecisionChoice::Kind::Double ? ""
@@ -226,12 +246,17 @@ void write_summary_json(std::ostream& out, const CampaignState& s) {
                    {"indices", {lo, hi}},
                    {"complete", s.complete()}};
   if (c.dimension == Dimension::Spatial) campaign["facets"] = c.options.facets;
+  if (c.fast_reference()) {
+    campaign["reference_precision"] = c.reference_precision().name();
+    campaign["recheck_reference"] = kRecheckReference;
+    campaign["recheck_share"] = c.recheck_share;
+  }
   Json families = Json::array();
   for (std::size_t i = 0; i < s.families.size(); ++i)
-    families.push_back(tally_json(s.families[i], {{"family", c.families[i]}}));
+    families.push_back(with_reference_counts(c, s.families[i], tally_json(s.families[i], {{"family", c.families[i]}})));
   out << json_text({{"campaign", std::move(campaign)},
                     {"families", std::move(families)},
-                    {"total", tally_json(s.total())},
+                    {"total", with_reference_counts(c, s.total(), tally_json(s.total()))},
                     {"seconds", s.seconds}});
 }
 
@@ -239,7 +264,7 @@ void write_summary_text(std::ostream& out, const CampaignState& s) {
   const CampaignConfig& c = s.config;
   const bool spatial = c.dimension == Dimension::Spatial;
   out << "fuzz campaign" << (spatial ? " (spatial)" : "") << ": " << c.kernel << " " << c.precision.name()
-      << " against " << c.reference << " (exact), seed " << c.seed << ", " << c.n
+      << " against " << reference_phrase(c) << ", seed " << c.seed << ", " << c.n
       << " grasps per family, shard " << c.shard.name() << (s.complete() ? "" : " (incomplete)") << "\n\n";
   int width = 11;  // the family column: spatial names ("axis-in-plane/polyhedral") are longer
   for (const std::string& f : c.families) width = std::max(width, static_cast<int>(f.size()));
@@ -272,6 +297,17 @@ void write_summary_text(std::ostream& out, const CampaignState& s) {
          "shrunk = disagreements with a simpler grasp found.\n";
   if (spatial)
     out << "ref? = grasps the reference itself left undecided ('?'): tested, never compared.\n";
+  if (c.fast_reference()) {
+    const FamilyTally t = s.total();
+    std::snprintf(line, sizeof line,
+                  "\nreference verdicts: %llu decided by %s (filtered), %llu rechecked by %s, of which %llu\n"
+                  "found %s wrong%s\n",
+                  static_cast<unsigned long long>(t.span_decided), c.reference.c_str(),
+                  static_cast<unsigned long long>(t.rechecks), kRecheckReference,
+                  static_cast<unsigned long long>(t.recheck_wrong), c.reference.c_str(),
+                  t.recheck_wrong == 0 ? "" : " (A WRONG REFERENCE: report it)");
+    out << line;
+  }
   std::snprintf(line, sizeof line, "%.1f s of work\n", s.seconds);
   out << line;
 }

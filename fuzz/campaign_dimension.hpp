@@ -27,6 +27,10 @@ struct GraspOutcome {
   Verdict exact = Verdict::Undecided;
   FilterStats filter;           // the build's, on this grasp (not its shrinking)
   bool input_rounding = false;  // double builds: the input rounded to doubles already has the other exact verdict
+  // The fast reference (planar span, filtered) only: `exact` is span's alone
+  // (span_decided), or hull-exact's after a recheck (rechecked), which found
+  // span wrong (reference_wrong).
+  bool span_decided = false, rechecked = false, reference_wrong = false;
   // Disagreements only: the grasp's line with its exact verdict (no newline),
   // its bits, and, if a simpler grasp still disagrees, the same of that one.
   std::string line, shrunk_line;

@@ -49,6 +49,13 @@ const TallyField kTallyFields[] = {
     {"exact_force_closure", &FamilyTally::exact_force_closure},
     {"shrunk", &FamilyTally::shrunk},
 };
+// Written after the others, and only by a campaign with the fast reference,
+// so that every other checkpoint reads as before.
+const TallyField kFastReferenceFields[] = {
+    {"span_decided", &FamilyTally::span_decided},
+    {"rechecks", &FamilyTally::rechecks},
+    {"recheck_wrong", &FamilyTally::recheck_wrong},
+};
 
 }  // namespace
 
@@ -71,6 +78,18 @@ std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t n, const Shard
   return {at(shard.index), at(shard.index + 1)};
 }
 
+bool CampaignConfig::in_recheck_sample(std::size_t family, std::uint64_t index) const {
+  if (recheck_share == 0) return false;
+  // splitmix64's finalizer of (seed, family, index): a sample that does not
+  // follow the index's residues, the same for every thread count and shard.
+  auto mix = [](std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  return mix(mix(mix(seed ^ 0x7265636865636bULL) ^ family) ^ index) % recheck_share == 0;
+}
+
 std::string CampaignConfig::difference(const CampaignConfig& o) const {
   auto diff = [](const char* what, const std::string& a, const std::string& b) {
     return a == b ? std::string() : std::string(what) + " " + a + " != " + b;
@@ -79,6 +98,8 @@ std::string CampaignConfig::difference(const CampaignConfig& o) const {
        {diff("dimension", std::to_string(dimension_number(dimension)), std::to_string(dimension_number(o.dimension))),
         diff("kernel", kernel, o.kernel), diff("precision", precision.name(), o.precision.name()),
         diff("reference", reference, o.reference),
+        diff("recheck_share", fast_reference() ? std::to_string(recheck_share) : "-",
+             o.fast_reference() ? std::to_string(o.recheck_share) : "-"),
         diff("zc_epsilon", exact_double(options.zc_epsilon), exact_double(o.options.zc_epsilon)),
         diff("facets", std::to_string(options.facets), std::to_string(o.options.facets)),
         diff("families", family_list(families), family_list(o.families)),
@@ -114,6 +135,7 @@ bool FamilyTally::count(Verdict got, Verdict reference, const FilterStats& grasp
 FamilyTally& FamilyTally::operator+=(const FamilyTally& o) {
   for (const TallyField& f : kTallyFields) this->*f.member += o.*f.member;
   reference_undecided += o.reference_undecided;
+  for (const TallyField& f : kFastReferenceFields) this->*f.member += o.*f.member;
   filter.evaluations += o.filter.evaluations;
   filter.fallbacks += o.filter.fallbacks;
   return *this;
@@ -149,8 +171,9 @@ std::string format_state(const CampaignState& s) {
   if (spatial) out << "dimension " << dimension_number(c.dimension) << '\n';
   out << "kernel " << c.kernel << '\n'
       << "precision " << c.precision.name() << '\n'
-      << "reference " << c.reference << '\n'
-      << "zc_epsilon " << exact_double(c.options.zc_epsilon) << '\n';
+      << "reference " << c.reference << '\n';
+  if (c.fast_reference()) out << "recheck_share " << c.recheck_share << '\n';
+  out << "zc_epsilon " << exact_double(c.options.zc_epsilon) << '\n';
   if (spatial) out << "facets " << c.options.facets << '\n';
   out << "seed " << c.seed << '\n'
       << "n " << c.n << '\n'
@@ -163,6 +186,8 @@ std::string format_state(const CampaignState& s) {
     for (const TallyField& f : kTallyFields) out << ' ' << f.name << ' ' << t.*f.member;
     out << " filter_evaluations " << t.filter.evaluations << " filter_fallbacks " << t.filter.fallbacks;
     if (spatial) out << " reference_undecided " << t.reference_undecided;
+    if (c.fast_reference())
+      for (const TallyField& f : kFastReferenceFields) out << ' ' << f.name << ' ' << t.*f.member;
     out << '\n';
   }
   out << "seconds " << exact_double(s.seconds) << '\n' << "end\n";
@@ -207,6 +232,7 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
   if (!precision) fail(why);
   c.precision = *precision;
   c.reference = next("reference");
+  if (c.fast_reference() && !parse_u64(next("recheck_share"), c.recheck_share)) fail("bad recheck_share");
   {
     const std::string eps = next("zc_epsilon");
     char* end = nullptr;
@@ -247,6 +273,12 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
     std::string vr;
     if (spatial && (!(fields >> key >> vr) || key != "reference_undecided" || !parse_u64(vr, t.reference_undecided)))
       fail("bad or missing 'reference_undecided' in family " + family);
+    if (c.fast_reference())
+      for (const TallyField& field : kFastReferenceFields) {
+        std::string v;
+        if (!(fields >> key >> v) || key != field.name || !parse_u64(v, t.*field.member))
+          fail(std::string("bad or missing '") + field.name + "' in family " + family);
+      }
     const auto [lo, hi] = shard_range(c.n, c.shard);
     if (t.cursor < lo || t.cursor > hi || t.tested != t.cursor - lo || t.disagreements > t.tested)
       fail("inconsistent counts in family " + family);

@@ -8,6 +8,7 @@
 //   kernel ns
 //   precision double
 //   reference hull-exact
+//   recheck_share 1000          the fast reference (span) only
 //   zc_epsilon 9.9999999999999995e-07
 //   facets 16                   spatial campaigns only
 //   seed 1
@@ -20,7 +21,8 @@
 //   seconds 12.5
 //   end
 //
-// A spatial family line ends in `reference_undecided N`. A family's cursor
+// A spatial family line ends in `reference_undecided N`; with the fast
+// reference a family line ends in `span_decided N rechecks N recheck_wrong N`. A family's cursor
 // is the next index to test; the shard tests indices
 // [lo, hi) of every family (shard_range), so the family is done when the
 // cursor reaches hi.
@@ -58,11 +60,21 @@ struct CampaignOptions {
   int facets = 16;           // spatial peers only: a circular cone's inscribed pyramid (kDefaultPyramidFacets)
 };
 
+// The planar reference that runs at precision filtered (its filter is
+// certified) and has its verdicts rechecked by hull-exact: on every
+// disagreement and on a seeded sample (CampaignConfig::recheck_share).
+constexpr const char* kFastReference = "span";
+constexpr const char* kRecheckReference = "hull-exact";
+
 struct CampaignConfig {
   Dimension dimension = Dimension::Planar;
   std::string kernel = "ns";
   PrecisionChoice precision;
-  std::string reference = "hull-exact";  // run at precision exact
+  std::string reference = "hull-exact";  // run at precision exact, the fast reference at filtered
+  // The fast reference only: one grasp in recheck_share (seeded, not every
+  // recheck_share-th) is rechecked by hull-exact besides the disagreements;
+  // 0 rechecks the disagreements only.
+  std::uint64_t recheck_share = 1000;
   CampaignOptions options;
   // Canonical family names of the dimension (CampaignDimension::parse_families).
   std::vector<std::string> families;
@@ -71,6 +83,13 @@ struct CampaignConfig {
   Shard shard;
   int shrink_budget = 400;  // evaluations per disagreement; 0 = no shrinking
   int threads = 0;          // 0 = all cores; not part of the checkpoint (results do not depend on it)
+
+  bool fast_reference() const { return dimension == Dimension::Planar && reference == kFastReference; }
+  PrecisionChoice reference_precision() const {
+    return PrecisionChoice{fast_reference() ? PrecisionChoice::Kind::Filtered : PrecisionChoice::Kind::Exact};
+  }
+  // Whether grasp `index` of family slot `family` is in the seeded recheck sample.
+  bool in_recheck_sample(std::size_t family, std::uint64_t index) const;
 
   // Empty if the two describe the same campaign (threads aside), else the
   // first difference, e.g. "seed 1 != 2".
@@ -97,6 +116,11 @@ struct FamilyTally {
   std::uint64_t exact_force_closure = 0;
   FilterStats filter;           // filtered builds only
   std::uint64_t shrunk = 0;     // disagreements a simpler grasp was found for
+  // The fast reference only: grasps whose exact verdict span (filtered)
+  // gave alone, grasps hull-exact rechecked (every disagreement, the seeded
+  // sample; their verdict is hull-exact's), and rechecks where span's
+  // verdict was not hull-exact's (a wrong reference: must stay 0).
+  std::uint64_t span_decided = 0, rechecks = 0, recheck_wrong = 0;
 
   // Counts one tested grasp (the cursor aside): the build's verdict, the
   // exact one, and the filter's work on it. True if they disagree.

@@ -1,6 +1,8 @@
 // The planar side of the campaign engine (fuzz/campaign_dimension.hpp):
 // .grasps lines, the planar families (corpus/degenerate_corpus.hpp), the
 // planar registry, error_cause for double builds, fuzz/shrink.hpp.
+#include <atomic>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,19 +58,113 @@ struct PlanarOps {
   }
 };
 
+// The build under test as differential_test sees it: a classifier kept by
+// the thread (its counters run on over many grasps), with the counters of
+// this grasp only, and its last verdict (for the fast reference).
+class GraspBuild {
+ public:
+  explicit GraspBuild(Classifier& c) : c_(c), before_(c.stats().filter) {}
+  Verdict classify(const Grasp& g) {
+    last_ = c_.classify(g);
+    const FilterStats& now = c_.stats().filter;
+    stats_.filter.evaluations = now.evaluations - before_.evaluations;
+    stats_.filter.fallbacks = now.fallbacks - before_.fallbacks;
+    for (int k = 0; k < kFilterStages; ++k) stats_.filter.decided[k] = now.decided[k] - before_.decided[k];
+    return last_;
+  }
+  const ClassifyStats& stats() const { return stats_; }
+  Verdict last() const { return last_; }
+
+ private:
+  Classifier& c_;
+  FilterStats before_;
+  ClassifyStats stats_;
+  Verdict last_ = Verdict::Undecided;
+};
+
+// Classifiers are made once a thread and campaign, not once a grasp: making
+// one looks its kernel up by name and binds the policy, which cost as much as
+// a filtered build's verdict. A classifier's verdicts do not depend on what it
+// classified before; only its counters do, and GraspBuild takes differences.
+struct ThreadClassifiers {
+  std::uint64_t campaign = 0;  // PlanarBuilds::id_ the classifiers were made for
+  std::optional<Classifier> build, reference, span, hull;
+};
+
+// The fast reference: span at precision filtered (every sign certified),
+// and hull-exact, independent of it, on the grasp under test when the build
+// disagrees with span or the grasp is in the seeded sample; then hull-exact's
+// verdict is the exact one, and a difference from span's is counted. The
+// grasp under test is the first one classified (differential_test asks the
+// build first, then the reference); the shrinker's candidates after it are
+// span's alone.
+class FastReference {
+ public:
+  FastReference(Classifier& span, Classifier& hull, const GraspBuild& build, bool sampled)
+      : span_(span), hull_(hull), build_(build), sampled_(sampled) {}
+  Verdict classify(const Grasp& g) {
+    const Verdict s = span_.classify(g);
+    if (!first_) return s;
+    first_ = false;
+    const bool disagreement = disagrees(build_.last(), s == Verdict::ForceClosure);
+    if (!disagreement && !sampled_) {
+      span_decided = true;
+      return s;
+    }
+    rechecked = true;
+    const Verdict h = hull_.classify(g);
+    reference_wrong = h != s;
+    return h;
+  }
+  bool span_decided = false, rechecked = false, reference_wrong = false;
+
+ private:
+  Classifier& span_;
+  Classifier& hull_;
+  const GraspBuild& build_;
+  bool sampled_;
+  bool first_ = true;
+};
+
 class PlanarBuilds final : public CampaignBuilds {
  public:
-  explicit PlanarBuilds(const CampaignConfig& c) : c_(c), families_(specs_of(c.families)) {}
+  explicit PlanarBuilds(const CampaignConfig& c) : c_(c), families_(specs_of(c.families)), id_(++last_id_) {}
   GraspOutcome test(std::size_t family, std::uint64_t index) const override {
-    Classifier build(c_.kernel, c_.precision, planar_options(c_.options));
-    Classifier reference(c_.reference, kExact);
-    return differential_test(corpus_grasp(families_[family], c_.seed, index), build, reference,
-                             c_.precision.kind == PrecisionChoice::Kind::Double, c_.shrink_budget, PlanarOps{});
+    ThreadClassifiers& k = classifiers();
+    const bool double_build = c_.precision.kind == PrecisionChoice::Kind::Double;
+    Grasp g = corpus_grasp(families_[family], c_.seed, index);
+    GraspBuild build(*k.build);
+    if (!c_.fast_reference())
+      return differential_test(std::move(g), build, *k.reference, double_build, c_.shrink_budget, PlanarOps{});
+    FastReference reference(*k.span, *k.hull, build, c_.in_recheck_sample(family, index));
+    GraspOutcome o = differential_test(std::move(g), build, reference, double_build, c_.shrink_budget, PlanarOps{});
+    o.span_decided = reference.span_decided;
+    o.rechecked = reference.rechecked;
+    o.reference_wrong = reference.reference_wrong;
+    return o;
   }
 
  private:
+  ThreadClassifiers& classifiers() const {
+    thread_local ThreadClassifiers k;
+    if (k.campaign != id_) {
+      k = ThreadClassifiers();
+      k.build.emplace(c_.kernel, c_.precision, planar_options(c_.options));
+      if (c_.fast_reference()) {
+        k.span.emplace(kFastReference, c_.reference_precision());
+        k.hull.emplace(kRecheckReference, kExact);
+      } else {
+        k.reference.emplace(c_.reference, kExact);
+      }
+      k.campaign = id_;
+    }
+    return k;
+  }
+
   CampaignConfig c_;
   std::vector<FamilySpec> families_;
+  std::uint64_t id_;  // distinct for every PlanarBuilds of the process
+  static inline std::atomic<std::uint64_t> last_id_{0};
 };
 
 class PlanarSample final : public FamilySample {

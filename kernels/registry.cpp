@@ -14,6 +14,7 @@
 #include "kernels/ns/ns.hpp"
 #include "kernels/qhull.hpp"
 #include "kernels/registry_entries.hpp"
+#include "kernels/span/positive_span3.hpp"
 #include "kernels/zc/zc.hpp"
 #include "kernels/zw/zw.hpp"
 
@@ -103,6 +104,9 @@ static_assert(KernelOptions{}.zc_epsilon == ZC_DEFAULT_EPSILON, "one default for
 
 const std::vector<Kind> kAllPrecisions = {Kind::Double, Kind::Interval, Kind::Exact, Kind::Filtered};
 const std::vector<Kind> kDoubleOnly = {Kind::Double};
+// A reference: no double build, so the paper study and the bench tables,
+// which time every double build, stay the paper's.
+const std::vector<Kind> kCertifiedOnly = {Kind::Interval, Kind::Exact, Kind::Filtered};
 
 // One entry a kernel: what `fcstudy kernels` says of it, and how to run it.
 struct Entry {
@@ -157,6 +161,10 @@ const std::vector<Entry>& entries() {
        [](const PrecisionChoice&, const KernelOptions&) -> Runner {
          return [](const Grasp& g, ClassifyStats&) { return verdict(hull_exact_force_closure(g)); };
        }},
+      {{"span", "Positive span: signs of 3x3 determinants of wrench triples, no pair one-sided, rank 3",
+        "Farkas/Minkowski on the six wrenches (ours; kernels/span/positive_span3.hpp); the fast fuzz reference",
+        kCertifiedOnly, false, "", nullptr},
+       [](const PrecisionChoice& p, const KernelOptions&) { return bind_policy<SpanKernel>(p); }},
       {{"qhull", "libqhull_r hull of the six wrenches, origin inside every facet (GraspIt's check)",
         "Barber et al., Qhull; as used by GraspIt (options Pp n Qx C-0.0001)", kDoubleOnly, false,
         "a Qhull precision error is reported as not force closure (counted in --stats); boundary grasps "
