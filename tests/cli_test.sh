@@ -163,6 +163,13 @@ run fuzz --kernel ns --precision double --family scaled --n 300 --expect-none --
 check "fuzz --expect-none fails on a disagreement" test "$status" -eq 1
 run fuzz --kernel ns-hom --precision filtered --family scaled --n 300 --expect-none --no-shrink -o "$tmp/fz-filtered"
 check "fuzz --expect-none passes for filtered" test "$status" -eq 0
+run fuzz --kernel ns-hom --precision filtered --family near,boundary --n 300 --reference span --recheck-share 10 --expect-none -o "$tmp/fz-span"
+check "fuzz against span passes for filtered" test "$status" -eq 0
+check "fuzz against span counts its rechecks" grep -q '"hull_exact_rechecks"' "$tmp/fz-span/summary.json"
+check "fuzz against span: span never wrong" grep -q "of which 0" "$tmp/fz-span/summary.txt"
+check "fuzz against span: the checkpoint keeps the share" grep -q "^recheck_share 10$" "$tmp/fz-span/checkpoint"
+run fuzz --kernel ns --precision double --family generic --n 10 --recheck-share 5 -o "$tmp/fz-share"
+check "fuzz --recheck-share needs --reference span" test "$status" -eq 2
 # Killed (SIGKILL) part way and run again: the files of one uninterrupted run.
 kill_args=(fuzz --kernel ns --precision double --family copunctual,scaled --n 4000 --seed 8 --threads 1)
 "$bin" "${kill_args[@]}" -o "$tmp/killed" >/dev/null 2>&1 &
