@@ -7,7 +7,8 @@
 // is that of a degree-4 polynomial of the input, so it has a cheap filter.
 //
 // The test. For a pair (a, b) let D_i = det[w_a; w_b; w_i] = w_i . (w_a x w_b).
-// A pair is ONE-SIDED if some D_i != 0 and all D_i >= 0, or all D_i <= 0.
+// A pair is ONE-SIDED if some D_i != 0 and the D_i are either all >= 0 or
+// all <= 0 (the plane through w_a, w_b has every wrench on one closed side).
 //   force closure  <=>  no pair is one-sided, and some D_i != 0 at all.
 //
 // Proof. Let W be the six wrenches and C = { c : c . w_i >= 0 for all i }.
