@@ -1,7 +1,8 @@
 // fcstudy fuzz: differential campaigns of one build against the exact
-// reference (fuzz/campaign.hpp), planar or spatial (--dim 3), the merge of
-// their shards, and the report over every kernel x precision x family.
-//   fcstudy fuzz [--dim 2|3] --kernel K --precision P --family F[,F...] [--n N] [--seed S] [--threads T]
+// reference (fuzz/campaign.hpp), planar, spatial (--dim 3) or of N contacts
+// (--dim n), the merge of their shards, and the report over every kernel x
+// precision x family.
+//   fcstudy fuzz [--dim 2|3|n] --kernel K --precision P --family F[,F...] [--n N] [--seed S] [--threads T]
 //                [--shard i/n] [--checkpoint FILE] [-o DIR] [...]
 //   fcstudy fuzz merge -o DIR SHARD_DIR...
 //   fcstudy fuzz report [...]
@@ -36,7 +37,12 @@ const char* const kDescription =
     "--dim 3 makes it a spatial campaign: the 3D families (fcstudy corpus\n"
     "families3, e.g. tangent/circular, near:40), any 3D kernel x precision\n"
     "(fcstudy kernels) against hull-exact 3D, whose own `?` answers are counted\n"
-    "(ref?) and never compared; the findings are .grasps3 lines.";
+    "(ref?) and never compared; the findings are .grasps3 lines.\n"
+    "--dim n makes it an N-contact campaign: the N-contact families (n-generic,\n"
+    "n-line, n-zero-torque, n-repeated, n-boundary, n-scaled; fcstudy corpus gen\n"
+    "--n-family), N drawn from --contacts LO,HI, any N-contact kernel x precision\n"
+    "(ns-n, qhull, lp) against hull-exact over all the wrenches; the findings are\n"
+    "`n` lines of .grasps files (fcstudy classify reads them).";
 
 const char* const kFooter =
     "Stopping a campaign at any moment loses nothing: run the same command again\n"
@@ -61,6 +67,7 @@ struct CampaignArgs {
   const CLI::Option* kernel = nullptr;     // given or not
   const CLI::Option* precision = nullptr;  // given or not
   const CLI::Option* facets = nullptr;     // given or not
+  const CLI::Option* contacts = nullptr;   // given or not
 };
 
 struct MergeArgs {
@@ -72,7 +79,10 @@ std::string default_dir(const CampaignConfig& c) {
   std::string p = c.precision.name();
   for (char& ch : p)
     if (ch == ':') ch = '-';
-  return (c.dimension == Dimension::Spatial ? "fuzz3d-" : "fuzz-") + c.kernel + "-" + p;
+  const char* prefix = c.dimension == Dimension::Spatial    ? "fuzz3d-"
+                       : c.dimension == Dimension::Contacts ? "fuzzn-"
+                                                            : "fuzz-";
+  return prefix + c.kernel + "-" + p;
 }
 
 int campaign(CampaignArgs& a) {
@@ -84,6 +94,10 @@ int campaign(CampaignArgs& a) {
   }
   if (a.facets->count() > 0 && c.dimension != Dimension::Spatial) {
     std::fprintf(stderr, "%s: --facets is for spatial campaigns (--dim 3)\n", me);
+    return kExitBadInput;
+  }
+  if (a.contacts->count() > 0 && c.dimension != Dimension::Contacts) {
+    std::fprintf(stderr, "%s: --contacts is for N-contact campaigns (--dim n)\n", me);
     return kExitBadInput;
   }
   const CampaignDimension& dim = campaign_dimension(c.dimension);
@@ -197,7 +211,8 @@ void add_fuzz_command(CommandLine& cli) {
   add_path(*fuzz, "-o,--output", a->dir, "DIR",
            "the campaign directory (default fuzz-KERNEL-PRECISION):\n"
            "checkpoint, disagreements.grasps, shrunk.grasps (.grasps3\n"
-           "with --dim 3), summary.json, summary.txt");
+           "with --dim 3), summary.json, summary.txt (fuzz3d-... with\n"
+           "--dim 3, fuzzn-... with --dim n)");
   add_fuzz_kernel(*fuzz, "--reference", c.reference,
                   "the exact kernel to trust (default " + c.reference + "; ns-hom is faster)");
   a->facets = add_integer(*fuzz, "--facets", c.options.facets, kMinPyramidFacets, kMaxPyramidFacets,
@@ -206,6 +221,7 @@ void add_fuzz_command(CommandLine& cli) {
                               std::to_string(kMaxPyramidFacets) + " (default " +
                               std::to_string(c.options.facets) + ")",
                           "K");
+  a->contacts = add_contacts_range(*fuzz, c.options);
   CLI::Option* budget = add_integer(*fuzz, "--shrink-budget", c.shrink_budget, 0, 1000000,
                                     "kernel+reference evaluations spent shrinking one disagreement,\n"
                                     "0 to 1000000 (default " +

@@ -1,5 +1,5 @@
 // The options `fcstudy fuzz` and `fcstudy fuzz report` share for choosing a
-// dimension: --dim 2|3, and kernel and family names that are checked while
+// dimension: --dim 2|3|n, and kernel and family names that are checked while
 // parsing against both dimensions' names (so a typo is refused at once, as
 // everywhere) and against the chosen dimension once every option is read
 // (for --dim may come after them): resolve_fuzz_dimension.
@@ -20,6 +20,9 @@ CLI::Option* add_fuzz_kernel_list(CLI::App& app, const std::string& names, std::
                                   const std::string& help);
 // A family list either dimension reads, kept as text until the dimension is known.
 CLI::Option* add_fuzz_families(CLI::App& app, const std::string& names, std::string& into, const std::string& help);
+
+// --contacts LO,HI: the N range of an N-contact campaign (--dim n).
+CLI::Option* add_contacts_range(CLI::App& app, CampaignOptions& into);
 
 // The families of `text` in dimension d (empty text: empty list), and the
 // kernels named in the chosen dimension; false with `why` ("--family: ...")

@@ -25,7 +25,8 @@ const char* const kDescription =
     "templated kernels, the cost of the filtered build over the double build on\n"
     "that family (prepared inputs, one thread). --dim 3 does the same for the 3D\n"
     "kernels and families against hull-exact 3D (its own `?` answers are counted\n"
-    "and compared with nothing).";
+    "and compared with nothing); --dim n for the N-contact kernels and families\n"
+    "(N drawn from --contacts LO,HI) against hull-exact over all the wrenches.";
 
 const char* const kFooter = "The Markdown report goes to stdout.";
 
@@ -34,12 +35,17 @@ struct Options {
   std::string families;  // as given: read once the dimension is known
   std::string dir;
   const CLI::Option* facets = nullptr;
+  const CLI::Option* contacts = nullptr;
 };
 
 int run_report(Options& o) {
   const char* me = "fcstudy fuzz report";
   if (o.facets->count() > 0 && o.config.dimension != Dimension::Spatial) {
     std::fprintf(stderr, "%s: --facets is for spatial reports (--dim 3)\n", me);
+    return kExitBadInput;
+  }
+  if (o.contacts->count() > 0 && o.config.dimension != Dimension::Contacts) {
+    std::fprintf(stderr, "%s: --contacts is for N-contact reports (--dim n)\n", me);
     return kExitBadInput;
   }
   std::string why;
@@ -100,11 +106,12 @@ void add_fuzz_report_command(CommandLine& cli, CLI::App& fuzz) {
         return std::string();
       });
   add_fuzz_families(*app, "--family", o->families,
-                    "families, comma-separated, `all` for every one (default all;\nthe 3D ones with --dim 3)");
+                    "families, comma-separated, `all` for every one (default all;\nthe 3D ones with --dim 3, the N-contact ones with --dim n)");
   o->facets = add_integer(*app, "--facets", c.options.facets, kMinPyramidFacets, kMaxPyramidFacets,
                           "--dim 3, the 6D peers: edges of a circular cone's inscribed pyramid\n(default " +
                               std::to_string(c.options.facets) + ")",
                           "K");
+  o->contacts = add_contacts_range(*app, c.options);
   add_integer(*app, "--n", c.n, 1, 10000000, "grasps a family, 1 to 10000000 (default " + std::to_string(c.n) + ")");
   add_seed(*app, c.seed, "corpus seed");
   add_threads(*app, c.threads);

@@ -139,8 +139,10 @@ void write_finding_file(const CampaignState& s, bool disagreements, const std::v
 }
 
 std::string findings_header(const CampaignConfig& c, const char* what) {
-  const std::string spatial = c.dimension == Dimension::Spatial ? "spatial " : "";
-  return "# fcstudy fuzz " + spatial + std::string(what) + ": kernel " + c.kernel + ", precision " + c.precision.name() +
+  const std::string kind = c.dimension == Dimension::Spatial    ? "spatial "
+                           : c.dimension == Dimension::Contacts ? "N-contact (N " + c.options.contacts_name() + ") "
+                                                                : "";
+  return "# fcstudy fuzz " + kind + std::string(what) + ": kernel " + c.kernel + ", precision " + c.precision.name() +
          ", against " + c.reference + " (exact); seed " + std::to_string(c.seed) + ", n " + std::to_string(c.n) +
          " per family; the last token is the exact verdict\n";
 }
@@ -216,7 +218,10 @@ CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& file
 void write_summary_json(std::ostream& out, const CampaignState& s) {
   const CampaignConfig& c = s.config;
   const auto [lo, hi] = shard_range(c.n, c.shard);
-  Json campaign = {{"dimension", dimension_number(c.dimension)},
+  // An N-contact campaign's dimension is "n" (its grasps are planar), the others' 2 or 3.
+  const Json dimension = c.dimension == Dimension::Contacts ? Json(dimension_name(c.dimension))
+                                                            : Json(dimension_number(c.dimension));
+  Json campaign = {{"dimension", dimension},
                    {"kernel", c.kernel},
                    {"precision", c.precision.name()},
                    {"reference", c.reference},
@@ -226,6 +231,8 @@ void write_summary_json(std::ostream& out, const CampaignState& s) {
                    {"indices", {lo, hi}},
                    {"complete", s.complete()}};
   if (c.dimension == Dimension::Spatial) campaign["facets"] = c.options.facets;
+  if (c.dimension == Dimension::Contacts)
+    campaign["contacts"] = {c.options.min_contacts, c.options.max_contacts};
   Json families = Json::array();
   for (std::size_t i = 0; i < s.families.size(); ++i)
     families.push_back(tally_json(s.families[i], {{"family", c.families[i]}}));
@@ -238,7 +245,10 @@ void write_summary_json(std::ostream& out, const CampaignState& s) {
 void write_summary_text(std::ostream& out, const CampaignState& s) {
   const CampaignConfig& c = s.config;
   const bool spatial = c.dimension == Dimension::Spatial;
-  out << "fuzz campaign" << (spatial ? " (spatial)" : "") << ": " << c.kernel << " " << c.precision.name()
+  const std::string kind = spatial                                ? " (spatial)"
+                           : c.dimension == Dimension::Contacts ? " (N contacts, " + c.options.contacts_name() + ")"
+                                                                : "";
+  out << "fuzz campaign" << kind << ": " << c.kernel << " " << c.precision.name()
       << " against " << c.reference << " (exact), seed " << c.seed << ", " << c.n
       << " grasps per family, shard " << c.shard.name() << (s.complete() ? "" : " (incomplete)") << "\n\n";
   int width = 11;  // the family column: spatial names ("axis-in-plane/polyhedral") are longer

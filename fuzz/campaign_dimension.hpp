@@ -4,7 +4,8 @@
 // and spatial campaigns: the families, the kernel catalogue, the build under
 // test and the reference on a family's grasp, the finding lines and their
 // shrinking, and the filtered builds' cost. The planar side is
-// fuzz/planar_dimension.cpp, the spatial side fuzz/3d/spatial_dimension.cpp.
+// fuzz/planar_dimension.cpp, the spatial side fuzz/3d/spatial_dimension.cpp,
+// the N-contact side fuzz/n/contact_dimension.cpp.
 #pragma once
 
 #include <cstdint>
@@ -61,7 +62,7 @@ class CampaignDimension {
  public:
   virtual ~CampaignDimension() = default;
   virtual Dimension dimension() const = 0;
-  virtual const char* adjective() const = 0;         // "planar", "spatial"
+  virtual const char* adjective() const = 0;         // "planar", "spatial", "N-contact"
   virtual const char* grasps_extension() const = 0;  // ".grasps", ".grasps3"
   // A comma-separated list of families, "all" for every one, as each family's
   // canonical name (what the checkpoint and the summaries print).
@@ -82,8 +83,10 @@ class CampaignDimension {
 
 const CampaignDimension& campaign_dimension(Dimension d);
 
-// The two sides (fuzz/planar_dimension.cpp, fuzz/3d/spatial_dimension.cpp).
+// The three sides (fuzz/planar_dimension.cpp, fuzz/3d/spatial_dimension.cpp,
+// fuzz/n/contact_dimension.cpp).
 const CampaignDimension& planar_campaign_dimension();
 const CampaignDimension& spatial_campaign_dimension();
+const CampaignDimension& n_contact_campaign_dimension();
 
 }  // namespace fc

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "corpus/n/n_grasp.hpp"
 #include "fuzz/campaign_dimension.hpp"
 #include "support/integer_text.hpp"
 
@@ -76,11 +77,12 @@ std::string CampaignConfig::difference(const CampaignConfig& o) const {
     return a == b ? std::string() : std::string(what) + " " + a + " != " + b;
   };
   for (const std::string& d :
-       {diff("dimension", std::to_string(dimension_number(dimension)), std::to_string(dimension_number(o.dimension))),
+       {diff("dimension", dimension_name(dimension), dimension_name(o.dimension)),
         diff("kernel", kernel, o.kernel), diff("precision", precision.name(), o.precision.name()),
         diff("reference", reference, o.reference),
         diff("zc_epsilon", exact_double(options.zc_epsilon), exact_double(o.options.zc_epsilon)),
         diff("facets", std::to_string(options.facets), std::to_string(o.options.facets)),
+        diff("contacts", options.contacts_name(), o.options.contacts_name()),
         diff("families", family_list(families), family_list(o.families)),
         diff("n", std::to_string(n), std::to_string(o.n)), diff("seed", std::to_string(seed), std::to_string(o.seed)),
         diff("shard", shard.name(), o.shard.name()),
@@ -145,13 +147,15 @@ std::string format_state(const CampaignState& s) {
   const CampaignConfig& c = s.config;
   std::ostringstream out;
   const bool spatial = c.dimension == Dimension::Spatial;
+  const bool contacts = c.dimension == Dimension::Contacts;
   out << kMagic << '\n';
-  if (spatial) out << "dimension " << dimension_number(c.dimension) << '\n';
+  if (c.dimension != Dimension::Planar) out << "dimension " << dimension_name(c.dimension) << '\n';
   out << "kernel " << c.kernel << '\n'
       << "precision " << c.precision.name() << '\n'
       << "reference " << c.reference << '\n'
       << "zc_epsilon " << exact_double(c.options.zc_epsilon) << '\n';
   if (spatial) out << "facets " << c.options.facets << '\n';
+  if (contacts) out << "contacts " << c.options.contacts_name() << '\n';
   out << "seed " << c.seed << '\n'
       << "n " << c.n << '\n'
       << "shard " << c.shard.name() << '\n'
@@ -194,7 +198,7 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
     if (std::getline(in, peek) && peek.compare(0, 10, "dimension ") == 0) {
       ++number;
       const std::optional<Dimension> d = parse_dimension(peek.substr(10));
-      if (!d) fail("bad dimension '" + peek.substr(10) + "' (2 or 3)");
+      if (!d) fail("bad dimension '" + peek.substr(10) + "' (2, 3 or n)");
       c.dimension = *d;
     } else {
       in.clear();
@@ -217,6 +221,17 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
     std::uint64_t facets = 0;
     if (!parse_u64(next("facets"), facets) || facets < 1 || facets > 1000000) fail("bad facets");
     c.options.facets = static_cast<int>(facets);
+  }
+  if (c.dimension == Dimension::Contacts) {
+    const std::string range = next("contacts");
+    const std::size_t comma = range.find(',');
+    std::uint64_t lo = 0, hi = 0;
+    if (comma == std::string::npos || !parse_u64(range.substr(0, comma), lo) ||
+        !parse_u64(range.substr(comma + 1), hi) || lo < kMinContactsN || lo > hi || hi > kMaxContactsN)
+      fail("bad contacts '" + range + "' (LO,HI with " + std::to_string(kMinContactsN) + " <= LO <= HI <= " +
+           std::to_string(kMaxContactsN) + ")");
+    c.options.min_contacts = lo;
+    c.options.max_contacts = hi;
   }
   if (!parse_u64(next("seed"), c.seed)) fail("bad seed");
   if (!parse_u64(next("n"), c.n)) fail("bad n");

@@ -4,12 +4,13 @@
 // shards run on separate machines are merged from theirs.
 //
 //   fcstudy fuzz state v1
-//   dimension 3                 spatial campaigns only (none: planar)
+//   dimension 3                 spatial (3) and N-contact (n) campaigns only (none: planar)
 //   kernel ns
 //   precision double
 //   reference hull-exact
 //   zc_epsilon 9.9999999999999995e-07
 //   facets 16                   spatial campaigns only
+//   contacts 3,64               N-contact campaigns only: the range of N
 //   seed 1
 //   n 10000
 //   shard 0/1
@@ -54,8 +55,12 @@ std::pair<std::uint64_t, std::uint64_t> shard_range(std::uint64_t n, const Shard
 
 // The kernel options of a campaign or a report; each dimension reads its own.
 struct CampaignOptions {
-  double zc_epsilon = 1e-6;  // zc's termination tolerance (both dimensions)
+  double zc_epsilon = 1e-6;  // zc's termination tolerance (planar and spatial)
   int facets = 16;           // spatial peers only: a circular cone's inscribed pyramid (kDefaultPyramidFacets)
+  // N-contact campaigns only: each grasp's N is drawn from [min_contacts,
+  // max_contacts] (n_family_grasp's defaults), 1 <= min <= max <= kMaxContactsN.
+  std::size_t min_contacts = 3, max_contacts = 64;
+  std::string contacts_name() const { return std::to_string(min_contacts) + "," + std::to_string(max_contacts); }
 };
 
 struct CampaignConfig {

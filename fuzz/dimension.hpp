@@ -1,6 +1,7 @@
-// The dimension of a campaign's grasps: planar (`.grasps`, the 2D kernels)
-// or spatial (`.grasps3`, the 3D kernels). One engine runs both; the
-// dimension is part of what a campaign is (its checkpoint names it).
+// The dimension of a campaign's grasps: planar (`.grasps`, the 2D kernels),
+// spatial (`.grasps3`, the 3D kernels) or planar with any number of contacts
+// (`.grasps` files of `n` lines, the N-contact kernels). One engine runs all
+// three; the dimension is part of what a campaign is (its checkpoint names it).
 #pragma once
 
 #include <optional>
@@ -9,14 +10,23 @@
 
 namespace fc {
 
-enum class Dimension { Planar = 2, Spatial = 3 };
+// The N-contact campaigns are planar too; their value is only a tag (their
+// name is "n", dimension_name).
+enum class Dimension { Planar = 2, Spatial = 3, Contacts = 4 };
 
-inline int dimension_number(Dimension d) { return static_cast<int>(d); }
+// 2 or 3; the N-contact campaigns' grasps are planar: 2.
+inline int dimension_number(Dimension d) { return d == Dimension::Contacts ? 2 : static_cast<int>(d); }
 
-// "2" or "3"; nullopt for anything else.
+// What --dim and a checkpoint's `dimension` line say: "2", "3" or "n".
+inline std::string dimension_name(Dimension d) {
+  return d == Dimension::Contacts ? std::string("n") : std::to_string(static_cast<int>(d));
+}
+
+// "2", "3" or "n"; nullopt for anything else.
 inline std::optional<Dimension> parse_dimension(std::string_view text) {
   if (text == "2") return Dimension::Planar;
   if (text == "3") return Dimension::Spatial;
+  if (text == "n") return Dimension::Contacts;
   return std::nullopt;
 }
 

@@ -132,11 +132,16 @@ FuzzReport run_fuzz_report(const FuzzReportConfig& config,
 void write_fuzz_report_markdown(std::ostream& out, const FuzzReport& r) {
   const FuzzReportConfig& c = r.config;
   const bool spatial = c.dimension == Dimension::Spatial;
-  out << "# Fuzz report" << (spatial ? " (spatial)" : "") << ": every build against " << c.reference
-      << " (exact)\n\n"
-      << c.n << " grasps per family (" << (spatial ? "corpus_grasp3" : "corpus_grasp") << " indices 0.." << c.n - 1
-      << ", seed " << c.seed << "; the grasps `fcstudy fuzz" << (spatial ? " --dim 3" : "") << "` and `fcstudy corpus "
-      << (spatial ? "gen3d" : "gen") << "` give). A cell is the number of\n"
+  const bool contacts = c.dimension == Dimension::Contacts;
+  const std::string range = c.options.contacts_name();
+  out << "# Fuzz report" << (spatial ? " (spatial)" : contacts ? " (N contacts, " + range + ")" : "")
+      << ": every build against " << c.reference << " (exact)\n\n"
+      << c.n << " grasps per family ("
+      << (spatial ? "corpus_grasp3" : contacts ? "n_family_grasp, N in " + range + "," : "corpus_grasp")
+      << " indices 0.." << c.n - 1 << ", seed " << c.seed << "; the grasps `fcstudy fuzz"
+      << (spatial ? " --dim 3" : contacts ? " --dim n --contacts " + range : "") << "` and `fcstudy corpus "
+      << (spatial ? "gen3d" : contacts ? "gen --n-family F --contacts " + range : "gen")
+      << "` give). A cell is the number of\n"
          "grasps on which the build's verdict differs from the exact one, with its rate; `?` answers of\n"
          "the interval build are not disagreements and are counted apart.\n";
   if (spatial)
@@ -293,7 +298,10 @@ void write_fuzz_report_json(std::ostream& out, const FuzzReport& r) {
     }
     cells.push_back(std::move(cell));
   }
-  out << json_text({{"dimension", dimension_number(r.config.dimension)},
+  // As the campaigns' summary.json: "n" for N contacts, else 2 or 3.
+  const Json dimension = r.config.dimension == Dimension::Contacts ? Json(dimension_name(r.config.dimension))
+                                                                   : Json(dimension_number(r.config.dimension));
+  out << json_text({{"dimension", dimension},
                     {"reference", r.config.reference},
                     {"n", r.config.n},
                     {"seed", r.config.seed},

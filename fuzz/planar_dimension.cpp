@@ -142,7 +142,15 @@ const CampaignDimension& planar_campaign_dimension() {
 }
 
 const CampaignDimension& campaign_dimension(Dimension d) {
-  return d == Dimension::Spatial ? spatial_campaign_dimension() : planar_campaign_dimension();
+  switch (d) {
+    case Dimension::Spatial:
+      return spatial_campaign_dimension();
+    case Dimension::Contacts:
+      return n_contact_campaign_dimension();
+    case Dimension::Planar:
+      break;
+  }
+  return planar_campaign_dimension();
 }
 
 }  // namespace fc

@@ -29,6 +29,8 @@ add_test(NAME cli3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_test.sh $<TAR
 add_test(NAME cli_mesh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mesh_test.sh $<TARGET_FILE:fcstudy>)
 # Spatial fuzz campaigns end to end: fuzz --dim 3, resume, merge, report.
 add_test(NAME cli3d_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli3d_fuzz_test.sh $<TARGET_FILE:fcstudy>)
+# N-contact fuzz campaigns end to end: fuzz --dim n, resume, merge, report.
+add_test(NAME cli_n_fuzz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_n_fuzz_test.sh $<TARGET_FILE:fcstudy>)
 # classify and classify3d on large files: all-or-nothing and --keep-going
 # hold across the streaming reader's chunks.
 add_test(NAME cli_stream COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_stream_test.sh $<TARGET_FILE:fcstudy>)
