@@ -82,7 +82,9 @@ std::string CampaignConfig::difference(const CampaignConfig& o) const {
         diff("reference", reference, o.reference),
         diff("zc_epsilon", exact_double(options.zc_epsilon), exact_double(o.options.zc_epsilon)),
         diff("facets", std::to_string(options.facets), std::to_string(o.options.facets)),
-        diff("contacts", options.contacts_name(), o.options.contacts_name()),
+        // Only an N-contact campaign records its range (the others ignore it).
+        dimension == Dimension::Contacts ? diff("contacts", options.contacts_name(), o.options.contacts_name())
+                                         : std::string(),
         diff("families", family_list(families), family_list(o.families)),
         diff("n", std::to_string(n), std::to_string(o.n)), diff("seed", std::to_string(seed), std::to_string(o.seed)),
         diff("shard", shard.name(), o.shard.name()),

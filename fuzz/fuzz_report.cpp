@@ -301,13 +301,16 @@ void write_fuzz_report_json(std::ostream& out, const FuzzReport& r) {
   // As the campaigns' summary.json: "n" for N contacts, else 2 or 3.
   const Json dimension = r.config.dimension == Dimension::Contacts ? Json(dimension_name(r.config.dimension))
                                                                    : Json(dimension_number(r.config.dimension));
-  out << json_text({{"dimension", dimension},
-                    {"reference", r.config.reference},
-                    {"n", r.config.n},
-                    {"seed", r.config.seed},
-                    {"seconds", r.seconds},
-                    {"families", std::move(families)},
-                    {"cells", std::move(cells)}});
+  Json report = {{"dimension", dimension},
+                 {"reference", r.config.reference},
+                 {"n", r.config.n},
+                 {"seed", r.config.seed}};
+  if (r.config.dimension == Dimension::Contacts)
+    report["contacts"] = {r.config.options.min_contacts, r.config.options.max_contacts};
+  report["seconds"] = r.seconds;
+  report["families"] = std::move(families);
+  report["cells"] = std::move(cells);
+  out << json_text(report);
 }
 
 std::string fuzz_report_svg(const FuzzReport& r) {

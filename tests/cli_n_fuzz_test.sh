@@ -74,7 +74,7 @@ check "fuzz report --dim n: the filtered cost row" grep -q "| ns-n filtered/doub
 check "fuzz report --dim n files parse" python3 -c '
 import csv, json, sys
 r = json.load(open(sys.argv[1]))
-assert r["dimension"] == "n"
+assert r["dimension"] == "n" and r["contacts"] == [3, 8], r
 cells = {(c["kernel"], c["precision"], c["family"]) for c in r["cells"]}
 assert cells == {(k, p, f) for k, p in [("ns-n", "double"), ("ns-n", "filtered"), ("qhull", "double")]
                  for f in ["n-scaled", "n-line"]}, cells
