@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/mpi_cases.hpp"
 #include "cli/mpi_world.hpp"
 
 namespace fc::cli {
@@ -82,32 +83,22 @@ std::optional<StudyResult> run_study_on_ranks(const StudyOptions& options, const
   const mpi::World w = mpi::world();
   const std::vector<ContactSet> sets = study_contact_sets(options);
 
-  std::vector<std::size_t> mine;
+  const std::vector<std::size_t> mine = mpi::my_cases(sets.size());
   StudyOptions part = options;
   part.contact_sets.clear();
-  for (std::size_t i = static_cast<std::size_t>(w.rank); i < sets.size(); i += static_cast<std::size_t>(w.size)) {
-    mine.push_back(i);
-    part.contact_sets.push_back(sets[i]);
-  }
-  Json report = {{"cases", Json::array()}, {"counters", counters_json({})}, {"log", Json::array()}};
-  std::string failure;
+  for (std::size_t i : mine) part.contact_sets.push_back(sets[i]);
   StudyResult result;
-  try {
+  const std::optional<std::vector<std::string>> reports = mpi::gather_case_reports([&] {
+    Json report = {{"cases", Json::array()}, {"counters", counters_json({})}, {"log", Json::array()}};
     if (!mine.empty()) {  // no cases: a study of none (an empty contact_sets would mean all of them)
       result = run_study(part, w.rank == 0 ? callbacks : StudyCallbacks{});
       for (std::size_t k = 0; k < mine.size(); ++k) report["cases"].push_back(case_json(mine[k], result.cases[k]));
       report["counters"] = counters_json(result.counters);
       report["log"] = result.cache_messages;
     }
-  } catch (const std::exception& e) {
-    failure = e.what();
-  }
-  if (!mpi::all(failure.empty())) {
-    if (!failure.empty()) throw std::invalid_argument(failure);
-    throw std::runtime_error("another rank failed");
-  }
-  const std::vector<std::string> reports = mpi::gather(report.dump());
-  if (w.rank != 0) return std::nullopt;
+    return report.dump();
+  });
+  if (!reports) return std::nullopt;
 
   StudyResult all;
   all.kernel_names = result.kernel_names;
@@ -115,7 +106,7 @@ std::optional<StudyResult> run_study_on_ranks(const StudyOptions& options, const
   all.n = result.n;
   all.seed = result.seed;
   all.cases.resize(sets.size());
-  for (const std::string& text : reports) {
+  for (const std::string& text : *reports) {
     const Json r = Json::parse(text);
     for (const Json& c : r.at("cases")) {
       const std::size_t i = c.at("index").get<std::size_t>();

@@ -1,13 +1,18 @@
 // fcstudy reproduce3d: the paper's Tables V and VI (Sec. 6) on the 3D study
 // objects. The work is in reports/3d/ (run_study3d and its writers); this
 // file declares the options, draws the progress line and prints the tables.
+// Under mpirun the tables' rows spread over the ranks (cli/mpi_study3d.hpp)
+// and rank 0 alone prints and writes.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/mpi_study3d.hpp"
+#include "cli/mpi_world.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "corpus/3d/mesh_file3.hpp"
@@ -47,6 +52,9 @@ struct Options {
   bool quick = false, no_cache = false, no_figures = false;
   const CLI::Option* contacts = nullptr;
   const CLI::Option* triples = nullptr;
+  const CLI::Option* crosscheck = nullptr;
+  const CLI::Option* slow_subsample = nullptr;
+  const CLI::Option* qhull_subsample = nullptr;
 };
 
 int run_reproduce3d(Options& o) {
@@ -55,9 +63,10 @@ int run_reproduce3d(Options& o) {
   if (o.quick) {
     if (!o.contacts || o.contacts->count() == 0) s.contacts = kQuickContacts;
     if (!o.triples || o.triples->count() == 0) s.t5.triples = kQuickTriples;
-    s.t5.crosscheck = kQuickCrosscheck;
-    s.t5.slow_subsample = kQuickSlowSubsample;
-    s.t5.qhull_subsample = kQuickQhullSubsample;
+    auto given = [](const CLI::Option* option) { return option && option->count() > 0; };
+    if (!given(o.crosscheck)) s.t5.crosscheck = kQuickCrosscheck;
+    if (!given(o.slow_subsample)) s.t5.slow_subsample = kQuickSlowSubsample;
+    if (!given(o.qhull_subsample)) s.t5.qhull_subsample = kQuickQhullSubsample;
   }
   s.t5.cache_dir = o.no_cache ? "" : o.cache_dir;
 
@@ -72,7 +81,13 @@ int run_reproduce3d(Options& o) {
 
   Study3Result result;
   try {
-    result = run_study3d(s, callbacks);
+    if (mpi::world().several()) {  // mpirun -n P: the tables spread over the ranks, rank 0 writes
+      std::optional<Study3Result> gathered = run_study3d_on_ranks(s, callbacks);
+      if (!gathered) return kExitOk;
+      result = std::move(*gathered);
+    } else {
+      result = run_study3d(s, callbacks);
+    }
     progress.finish();
   } catch (const std::invalid_argument& e) {
     progress.finish();
@@ -122,7 +137,7 @@ void add_reproduce3d_command(CommandLine& cli) {
   Study3Options& s = o->study;
   app->add_flag("--quick", o->quick,
                 "Table V on " + std::to_string(kQuickTriples) + " triples, Table VI on " +
-                    std::to_string(kQuickContacts) + " contacts\n(explicit --contacts / --triples win)");
+                    std::to_string(kQuickContacts) + " contacts\n(explicit --contacts, --triples, --crosscheck, --*-subsample win)");
   add_path(*app, "--out", o->out_dir, "DIR", "where the tables, data files and figures go (default " + o->out_dir + ")");
   add_value(*app, "--objects", "LIST", "comma-separated object names (default all: " + [] {
     std::string k;
@@ -148,11 +163,11 @@ void add_reproduce3d_command(CommandLine& cli) {
                             "contacts per object (default 400: C(400, 3) = 10,586,800 triples)");
   o->triples = add_integer(*app, "--triples", s.t5.triples, 1, 100000000,
                            "Table V's random triples per object (default 10^7)");
-  add_integer(*app, "--crosscheck", s.t5.crosscheck, 0, 100000000,
+  o->crosscheck = add_integer(*app, "--crosscheck", s.t5.crosscheck, 0, 100000000,
               "triples per object re-decided by hull-exact besides the disputed ones (default 10,000)");
-  add_integer(*app, "--slow-subsample", s.t5.slow_subsample, 1, 100000000,
+  o->slow_subsample = add_integer(*app, "--slow-subsample", s.t5.slow_subsample, 1, 100000000,
               "triples a slow peer (> 2 us a test) runs on (default 100,000)");
-  add_integer(*app, "--qhull-subsample", s.t5.qhull_subsample, 1, 100000000,
+  o->qhull_subsample = add_integer(*app, "--qhull-subsample", s.t5.qhull_subsample, 1, 100000000,
               "triples qhull runs on if slow (default 500: it takes 10-100 ms a test)");
   add_seed(*app, s.seed, "seed of the contacts and triples");
   add_threads(*app, s.threads);

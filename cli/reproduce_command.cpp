@@ -88,7 +88,9 @@ int run_reproduce(Options& o) {
   try {
     if (mpi::world().several()) {  // mpirun -n P: the cases spread over the ranks, rank 0 writes
       std::optional<StudyResult> gathered = run_study_on_ranks(options, callbacks);
-      if (!gathered) return kExitOk;  // rank 0 writes the tables and files
+      if (!gathered) {  // rank 0 writes the tables and files; every rank takes part in the 3D study
+        return o.quick && !o.no_3d ? reproduce3d_quick(o.out_dir + "/3d", options.threads, !o.no_figures) : kExitOk;
+      }
       result = std::move(*gathered);
     } else {
       result = run_study(options, callbacks);

@@ -1,6 +1,8 @@
 // The Python module `fcstudy`: force-closure verdicts over NumPy arrays, the
 // corpus files, and the kernel catalogue, as thin bindings over the library
-// (the command line's Classifier and Classifier3 do the work). Large batches
+// (the command line's Classifier and Classifier3 do the work; N-contact
+// grasps the N-contact catalogue's runners; float64 three-contact grasps the
+// fast path of fast_path.hpp). Large batches
 // run with the GIL released on every core (support/parallel.hpp), one
 // classifier a thread.
 #include <pybind11/numpy.h>
@@ -15,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "fast_path.hpp"
 #include "grasp_arrays.hpp"
 #include "grasp_files.hpp"
 #include "kernels/3d/registry3.hpp"
@@ -66,6 +69,46 @@ py::array_t<std::int8_t> classify_all(std::size_t m, int threads, Make make, Gra
   return out;
 }
 
+// An N-contact kernel bound to a precision, as classify_all wants it.
+struct NClassifier {
+  NRunner run;
+  ClassifyStats stats;
+  Verdict classify(const NGrasp& g) { return run(g, stats); }
+};
+
+// The float64 fast path (fast_path.hpp), as classify_all wants it: the
+// "grasp" is its index.
+struct FastClassifier {
+  const FastRunner* run;
+  const GraspArrays* arrays;
+  Verdict classify(std::size_t i) const { return (*run)(*arrays, i); }
+};
+
+// Which path an array takes (the docstring's rule): the three-contact one
+// for a three-contact kernel on grasps of 3 contacts (or on arrays of no
+// grasp shape at all, which it then refuses by name), the N-contact one for
+// any other N and for an N-contact-only kernel.
+bool takes_n_contact_path(py::handle points, const std::string& kernel) {
+  const std::optional<std::size_t> n = contacts_of(points);
+  if (!find_kernel(kernel)) return true;
+  return n && *n != 3;
+}
+
+py::array_t<std::int8_t> force_closure_n(py::handle points, py::handle normals, py::handle mu,
+                                         const std::string& kernel, const PrecisionChoice& p, int threads) {
+  if (!find_n_kernel(kernel)) {
+    if (!find_kernel(kernel)) (void)Classifier(kernel, p);  // unknown: names both catalogues
+    throw py::value_error("points: expected shape (M, 3, 2): kernel '" + kernel + "' takes three contacts; grasps of " +
+                          std::to_string(contacts_of(points).value_or(0)) +
+                          " contacts need an N-contact kernel: " + names_of(n_kernel_catalog()));
+  }
+  (void)bind_n_kernel(kernel, p);  // a precision the kernel refuses, before the arrays are converted
+  const GraspArrays arrays(points, normals, mu, 2, true);
+  return classify_all(
+      arrays.size(), threads, [&] { return NClassifier{bind_n_kernel(kernel, p), {}}; },
+      [&](std::size_t i) { return arrays.many(i); });
+}
+
 py::array_t<std::int8_t> force_closure(py::handle points, py::handle normals, py::handle mu,
                                        const std::string& kernel, const std::string& precision,
                                        std::optional<double> epsilon, int threads) {
@@ -76,8 +119,14 @@ py::array_t<std::int8_t> force_closure(py::handle points, py::handle normals, py
     if (!(*epsilon > 0) || !std::isfinite(*epsilon)) throw py::value_error("epsilon must be a finite number > 0");
     options.zc_epsilon = *epsilon;
   }
+  if (takes_n_contact_path(points, kernel)) return force_closure_n(points, normals, mu, kernel, p, threads);
   (void)Classifier(kernel, p, options);  // a bad kernel or precision before the arrays are converted
   const GraspArrays arrays(points, normals, mu, 2);
+  if (arrays.all_double()) {
+    if (const FastRunner fast = fast_runner(kernel, p, options))
+      return classify_all(
+          arrays.size(), threads, [&] { return FastClassifier{&fast, &arrays}; }, [](std::size_t i) { return i; });
+  }
   return classify_all(
       arrays.size(), threads, [&] { return Classifier(kernel, p, options); },
       [&](std::size_t i) { return arrays.planar(i); });
@@ -130,16 +179,25 @@ py::list kernels() {
 PYBIND11_MODULE(fcstudy, m) {
   using namespace fc::python;
   m.doc() =
-      "Exact force-closure tests of three-contact grasps over NumPy arrays.\n\n"
+      "Exact force-closure tests of planar and spatial grasps over NumPy arrays (three\n"
+      "contacts; planar also any number of contacts).\n\n"
       "float64 inputs mean their exact binary values; object arrays of fractions.Fraction,\n"
       "int or str (1120/6351, 0.1, 0x1.8p-1) mean exact rationals.";
   m.attr("__version__") = FC_VERSION;
   m.def("force_closure", &force_closure, "points"_a, "normals"_a, "mu"_a, "kernel"_a = "ns",
         "precision"_a = "filtered", "epsilon"_a = py::none(), "threads"_a = 0,
-        "Verdicts of M planar grasps: points and inward normals of shape (M, 3, 2), mu a\n"
-        "scalar, (M,) or (M, 3). Returns an int8 array (M,): 1 force closure, 0 not,\n"
-        "-1 undecided (only the interval precision can be). kernel and precision are the\n"
-        "names `fcstudy kernels` lists; epsilon is zc's tolerance; threads 0 means every core.");
+        "Verdicts of M planar grasps of N contacts: points and inward normals of shape\n"
+        "(M, N, 2), mu a scalar, (M,) or (M, N). Returns an int8 array (M,): 1 force closure,\n"
+        "0 not, -1 undecided (only the interval precision can be). kernel and precision are\n"
+        "the names `fcstudy kernels` lists; epsilon is zc's tolerance; threads 0 means every core.\n\n"
+        "Which test runs: N = 3 with a three-contact kernel (ns, bm, ...; also hull-exact and\n"
+        "qhull, which are in both catalogues) is the three-contact test, mu > 0. Any other N,\n"
+        "or an N-contact-only kernel (ns-n, lp, ...; contacts 'N' in kernels()) on any N, is\n"
+        "the N-contact test (N from 1 to 100000), where mu may be 0 (a frictionless contact);\n"
+        "a three-contact-only kernel on N != 3 raises ValueError.\n\n"
+        "float64 inputs mean their exact binary values (and, in double, interval and filtered,\n"
+        "go to the kernel without exact rationals); object arrays of Fraction, int or str mean\n"
+        "exact rationals. NaN, infinities, bad shapes, zero normals and mu < 0 raise ValueError.");
   m.def("force_closure3d", &force_closure3d, "points"_a, "normals"_a, "mu"_a, "kernel"_a = "ns",
         "precision"_a = "filtered", "facets"_a = fc::kDefaultPyramidFacets, "threads"_a = 0,
         "Verdicts of M spatial grasps with circular friction cones: points and inward normals\n"
@@ -148,11 +206,17 @@ PYBIND11_MODULE(fcstudy, m) {
   m.def("read_grasps", &read_grasp_file, "path"_a, "exact"_a = true,
         "Reads a .grasps (planar) or .grasps3 (spatial, circular lines) file into a dict:\n"
         "points (M, 3, D), normals (M, 3, D), mu (M, 3), expected (M,) int8 (-1: not stated),\n"
-        "line (M,). exact=True: object arrays of fractions.Fraction; False: float64 (nearest).\n"
+        "line (M,) for the three-contact lines, and n: a dict {N: group} of the `n` lines\n"
+        "(N contacts, any N; also N = 3), each group a dict of the same keys with shapes\n"
+        "(K, N, 2), (K, N, 2), (K, N), (K,), (K,), so that force_closure(g['n'][N]['points'], ...)\n"
+        "takes it. exact=True: object arrays of fractions.Fraction; False: float64 (nearest).\n"
         "A bad line raises ValueError 'file:line: reason'.");
   m.def("write_grasps", &write_grasp_file, "path"_a, "points"_a, "normals"_a, "mu"_a, "expected"_a = py::none(),
+        "n_lines"_a = false,
         "Writes grasps (arrays as force_closure takes them) to a .grasps or, for a path ending\n"
-        "in .grasps3 and (M, 3, 3) arrays, a .grasps3 file; every number written exactly.");
+        "in .grasps3 and (M, 3, 3) arrays, a .grasps3 file; every number written exactly.\n"
+        "Planar arrays of N != 3 contacts (or any N with n_lines=True) are written as `n` lines\n"
+        "(mu >= 0); N = 3 otherwise as three-contact lines (mu > 0).");
   m.def("kernels", &kernels,
         "The force-closure kernels as `fcstudy kernels` lists them: one dict a kernel with\n"
         "name, dim (2 or 3), command, summary, source, precisions and limits.");

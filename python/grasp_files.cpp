@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -66,6 +68,35 @@ void open_or_raise(const std::string& path) {
   }
 }
 
+// The `n` lines of one N, gathered as the three-contact lines are.
+struct NGroup {
+  Column points, normals, mu;
+  std::vector<std::int8_t> expected;
+  std::vector<std::int64_t> lines;
+};
+
+void add_contact(Column& points, Column& normals, Column& mu, const Contact& c, const GraspLine& l,
+                 const std::string& path) {
+  if (c.form != Contact::Form::Normal)
+    throw py::value_error(path + ":" + std::to_string(l.line_number) +
+                          ": a cone line has no normal and mu; read_grasps reads plain, mus and n lines");
+  points.values.push_back(c.x), points.values.push_back(c.y);
+  normals.values.push_back(c.nx), normals.values.push_back(c.ny);
+  mu.values.push_back(c.mu);
+  for (int k = 0; k < 2; ++k) points.lines.push_back(l.line_number), normals.lines.push_back(l.line_number);
+  mu.lines.push_back(l.line_number);
+}
+
+py::dict grasp_dict(py::array points, py::array normals, py::array mu, const std::vector<std::int8_t>& expected,
+                    const std::vector<std::int64_t>& lines) {
+  const auto m = static_cast<py::ssize_t>(lines.size());
+  py::array_t<std::int8_t> e(m);
+  std::copy(expected.begin(), expected.end(), e.mutable_data());
+  py::array_t<std::int64_t> n(m);
+  std::copy(lines.begin(), lines.end(), n.mutable_data());
+  return py::dict("points"_a = points, "normals"_a = normals, "mu"_a = mu, "expected"_a = e, "line"_a = n);
+}
+
 }  // namespace
 
 bool is_spatial_path(const std::string& path) {
@@ -80,6 +111,7 @@ py::dict read_grasp_file(const std::string& path, bool exact) {
   Column points, normals, mu;
   std::vector<std::int8_t> expected;
   std::vector<std::int64_t> lines;
+  py::dict n_lines;  // N -> the `n` lines of N contacts
   auto add = [](Column& col, const mpq_class& q, std::size_t line) {
     col.values.push_back(q);
     col.lines.push_back(line);
@@ -104,32 +136,40 @@ py::dict read_grasp_file(const std::string& path, bool exact) {
   } else {
     const ReadResult r = read_grasps_file(path);
     raise_if_bad(r);
+    std::map<std::size_t, NGroup> many;
     for (const GraspLine& l : r.grasps) {
-      for (const Contact& c : l.grasp.contacts) {
-        if (c.form != Contact::Form::Normal)
-          throw py::value_error(path + ":" + std::to_string(l.line_number) +
-                                ": a cone line has no normal and mu; read_grasps reads plain and mus lines");
-        add(points, c.x, l.line_number), add(points, c.y, l.line_number);
-        add(normals, c.nx, l.line_number), add(normals, c.ny, l.line_number);
-        add(mu, c.mu, l.line_number);
+      if (l.grasp.many) {
+        NGroup& group = many[l.grasp.many->contacts.size()];
+        for (const Contact& c : l.grasp.many->contacts) add_contact(group.points, group.normals, group.mu, c, l, path);
+        group.expected.push_back(l.grasp.many->expected ? static_cast<std::int8_t>(*l.grasp.many->expected)
+                                                        : std::int8_t{-1});
+        group.lines.push_back(static_cast<std::int64_t>(l.line_number));
+        continue;
       }
+      for (const Contact& c : l.grasp.contacts) add_contact(points, normals, mu, c, l, path);
       finish(l.line_number, l.grasp.expected);
+    }
+    for (const auto& [n, group] : many) {
+      const auto k = static_cast<py::ssize_t>(group.lines.size()), c = static_cast<py::ssize_t>(n);
+      n_lines[py::int_(n)] = grasp_dict(to_array(group.points, {k, c, 2}, exact, path),
+                                        to_array(group.normals, {k, c, 2}, exact, path),
+                                        to_array(group.mu, {k, c}, exact, path), group.expected, group.lines);
     }
   }
   const py::ssize_t m = static_cast<py::ssize_t>(lines.size());
-  py::array_t<std::int8_t> e(m);
-  std::copy(expected.begin(), expected.end(), e.mutable_data());
-  py::array_t<std::int64_t> n(m);
-  std::copy(lines.begin(), lines.end(), n.mutable_data());
-  return py::dict("points"_a = to_array(points, {m, 3, dim}, exact, path),
-                  "normals"_a = to_array(normals, {m, 3, dim}, exact, path),
-                  "mu"_a = to_array(mu, {m, 3}, exact, path), "expected"_a = e, "line"_a = n);
+  py::dict out = grasp_dict(to_array(points, {m, 3, dim}, exact, path), to_array(normals, {m, 3, dim}, exact, path),
+                            to_array(mu, {m, 3}, exact, path), expected, lines);
+  out["n"] = n_lines;
+  return out;
 }
 
 void write_grasp_file(const std::string& path, py::handle points, py::handle normals, py::handle mu,
-                      py::handle expected) {
+                      py::handle expected, bool n_lines) {
   const bool spatial = is_spatial_path(path);
-  const GraspArrays arrays(points, normals, mu, spatial ? 3 : 2);
+  if (spatial && n_lines) throw py::value_error("n_lines: a .grasps3 file has no n lines (planar grasps only)");
+  const std::optional<std::size_t> contacts = contacts_of(points);
+  const bool many = !spatial && (n_lines || (contacts && *contacts != 3));
+  const GraspArrays arrays(points, normals, mu, spatial ? 3 : 2, many);
   std::vector<std::optional<bool>> verdicts(arrays.size());
   if (!expected.is_none()) {
     py::array_t<std::int64_t> e = py::module_::import("numpy").attr("asarray")(expected, "dtype"_a = "int64");
@@ -148,7 +188,16 @@ void write_grasp_file(const std::string& path, py::handle points, py::handle nor
     write_grasps3(text, gs);  // throws std::invalid_argument (ValueError) for mus a line cannot state
   } else {
     std::vector<Grasp> gs;
-    for (std::size_t i = 0; i < arrays.size(); ++i) gs.push_back(arrays.planar(i)), gs.back().expected = verdicts[i];
+    for (std::size_t i = 0; i < arrays.size(); ++i) {
+      if (many) {
+        NGrasp n = arrays.many(i);
+        n.expected = verdicts[i];
+        gs.emplace_back().many = std::make_shared<const NGrasp>(std::move(n));
+      } else {
+        gs.push_back(arrays.planar(i));
+      }
+      gs.back().expected = verdicts[i];
+    }
     write_grasps(text, gs);
   }
   try {

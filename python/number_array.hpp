@@ -32,6 +32,8 @@ class NumberArray {
   // Element `flat` (C order), exactly. Thread-safe; needs no GIL.
   mpq_class at(std::size_t flat) const;
   int sign_at(std::size_t flat) const;
+  // Element `flat` of a float64 array (is_double()), as it is.
+  double double_at(std::size_t flat) const { return doubles_[flat]; }
   // "points[4, 2, 1]": the element `flat` as the messages name it.
   std::string where(std::size_t flat) const;
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# `mpirun -n 2 fcstudy fuzz` and `mpirun -n 2 fcstudy reproduce` against one
+# `mpirun -n 2 fcstudy fuzz`, `... reproduce` and `... reproduce3d` against one
 # process: the campaign directory holds the same files with the same
 # content (only the measured seconds differ), also after a rank is killed
-# mid-run and the command rerun; the study's counts are the same.
+# mid-run and the command rerun; the studies' counts are the same.
 # Usage: FCSTUDY MPIEXEC [MPIEXEC_FLAGS...]
 set -u
 bin=$1
@@ -64,4 +64,35 @@ PY
 }
 check "two ranks: the same results.csv counts" diff <(counts "$tmp/s1/results.csv") <(counts "$tmp/s2/results.csv")
 check "the study's csv has rows" test "$(counts "$tmp/s1/results.csv" | wc -l)" -ge 6
+
+# The 3D study (reproduce3d --quick): two ranks, the same rows as one process.
+# Table V on 40 triples, every peer on all of them: which peers --quick
+# subsamples depends on their measured speed, so the counts would too.
+study3=(reproduce3d --quick --triples 40 --slow-subsample 40 --qhull-subsample 40 --no-figures --no-cache --threads 1)
+"$bin" "${study3[@]}" --out "$tmp/t1" >"$tmp/t1.out" 2>/dev/null
+check "one-process 3D study runs" test $? -eq 0
+"${mpirun[@]}" "$bin" "${study3[@]}" --out "$tmp/t2" >"$tmp/t2.out" 2>/dev/null
+check "two-rank 3D study runs" test $? -eq 0
+untimed() {  # a CSV or study3d.json of the 3D study without its measured times
+  python3 - "$1" <<'PY'
+import csv, json, sys
+timed = lambda k: "time" in k or "_s" in k or "ratio" in k or k in ("threads", "wall_s")
+def strip(v):
+    if isinstance(v, dict):
+        return {k: strip(x) for k, x in v.items() if not timed(k)}
+    return [strip(x) for x in v] if isinstance(v, list) else v
+path = sys.argv[1]
+if path.endswith(".json"):
+    print(json.dumps(strip(json.load(open(path))), indent=1, sort_keys=True))
+else:
+    for r in csv.DictReader(open(path, newline="")):
+        print({k: v for k, v in r.items() if not timed(k)})
+PY
+}
+for f in table5.csv table6.csv study3d.json; do
+  check "two ranks: the same $f (times aside)" diff <(untimed "$tmp/t1/$f") <(untimed "$tmp/t2/$f")
+done
+check "the 3D study's table5.csv has a row a method and object" test "$(untimed "$tmp/t1/table5.csv" | wc -l)" -ge 12
+check "two ranks: the same files written" diff <(cd "$tmp/t1" && ls) <(cd "$tmp/t2" && ls)
+check "rank 0 alone prints the 3D tables" test "$(grep -c '^## ' "$tmp/t2.out")" -eq "$(grep -c '^## ' "$tmp/t1.out")"
 finish "mpi"

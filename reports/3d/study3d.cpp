@@ -22,6 +22,9 @@ Study3Result run_study3d(const Study3Options& options, const Study3Callbacks& cb
   Table6Options t6 = options.t6;
   t6.threads = options.threads;
   const std::size_t count = r.objects.size();
+  if (options.parts == 0 || options.part >= options.parts) throw std::invalid_argument("bad share of the 3D study");
+  std::size_t unit = 0;  // Study3Options::part's numbering
+  auto mine = [&] { return unit++ % options.parts == options.part; };
   for (std::size_t i = 0; i < count; ++i) {
     const Object3Input& o = r.objects[i];
     const std::string prefix = "[" + std::to_string(i + 1) + "/" + std::to_string(count) + "] " + o.name + " ";
@@ -30,7 +33,10 @@ Study3Result run_study3d(const Study3Options& options, const Study3Callbacks& cb
         if (cb.progress) cb.progress(p + " " + stage, done, total);
       };
     };
-    if (options.table5) {
+    if (options.table5 && !mine()) {
+      r.table5.emplace_back();
+      r.table5.back().object = o.name;
+    } else if (options.table5) {
       r.table5.push_back(run_table5(o, options.mu, t5, progress("table V"), cb.log));
       const Table5Row& row = r.table5.back();
       if (cb.log) {
@@ -46,7 +52,10 @@ Study3Result run_study3d(const Study3Options& options, const Study3Callbacks& cb
         cb.log(line);
       }
     }
-    if (options.table6) {
+    if (options.table6 && !mine()) {
+      r.table6.emplace_back();
+      r.table6.back().object = o.name;
+    } else if (options.table6) {
       r.table6.push_back(run_table6(o, options.mu, t6, progress("table VI")));
       const Table6Row& row = r.table6.back();
       if (cb.log) {

@@ -28,12 +28,18 @@ struct Study3Options {
   Table5Options t5;
   Table6Options t6;
   int threads = 0;
+  // A share of the study (one MPI rank's): its units (one table of one
+  // object) are numbered in the study's order, object by object, Table V
+  // before Table VI; only those with number % parts == part run. The rows of
+  // the others stay default but for their object's name, for the caller to
+  // fill.
+  std::size_t part = 0, parts = 1;
 };
 
 struct Study3Result {
   Study3Options options;
   std::vector<Object3Input> objects;
-  std::vector<Table5Row> table5;  // one per object (if options.table5)
+  std::vector<Table5Row> table5;  // one per object (if options.table5), in the objects' order
   std::vector<Table6Row> table6;  // one per object (if options.table6)
   int threads = 1;
   double wall_s = 0;
