@@ -197,7 +197,8 @@ PYBIND11_MODULE(fcstudy, m) {
         "a three-contact-only kernel on N != 3 raises ValueError.\n\n"
         "float64 inputs mean their exact binary values (and, in double, interval and filtered,\n"
         "go to the kernel without exact rationals); object arrays of Fraction, int or str mean\n"
-        "exact rationals. NaN, infinities, bad shapes, zero normals and mu < 0 raise ValueError.");
+        "exact rationals. NaN, infinities, bad shapes, zero normals, mu < 0 and, in the\n"
+        "three-contact test, mu = 0 raise ValueError.");
   m.def("force_closure3d", &force_closure3d, "points"_a, "normals"_a, "mu"_a, "kernel"_a = "ns",
         "precision"_a = "filtered", "facets"_a = fc::kDefaultPyramidFacets, "threads"_a = 0,
         "Verdicts of M spatial grasps with circular friction cones: points and inward normals\n"
