@@ -109,12 +109,19 @@ bool every_edge_has_other_inside(const std::vector<HP<NT>>& h, const std::vector
   if (m < 2) return true;
   const bool calipers = m >= 3 && k >= 3;
   std::size_t j = 0;
+  // An advance that stopped at an uncertain step may leave j short of the
+  // farthest vertex, and for the next edge j may then sit on the far side's
+  // decreasing arc, where "advance on a certain gain" stops at once at a
+  // vertex that is not the farthest: a certain "separated" that is wrong
+  // (interval builds said 0 on force-closure grasps). So after a doubt the
+  // next edge scans every vertex again.
+  bool lagging = false;
   for (std::size_t i = 0; i < m; ++i) {
     const HP<NT>& a = h[i];
     const HP<NT>& b = h[(i + 1) % m];
     const NT lx = a.y * b.w - a.w * b.y, ly = a.w * b.x - a.x * b.w;  // of a x b
     bool doubt = false;
-    if (calipers && i > 0) {
+    if (calipers && i > 0 && !lagging) {
       // The farthest vertex for this edge is at or after the previous one;
       // advance only on a certain gain, so j never passes the farthest.
       for (std::size_t steps = 0; steps < k && farther_left(lx, ly, other[j], other[(j + 1) % k], &doubt) > 0; ++steps)
@@ -124,6 +131,7 @@ bool every_edge_has_other_inside(const std::vector<HP<NT>>& h, const std::vector
       for (std::size_t t = 1; t < k; ++t)
         if (farther_left(lx, ly, other[j], other[t], &doubt) > 0) j = t;
     }
+    lagging = doubt;
     if (!wanted(a, b) || orient(a, b, other[j]) > 0) continue;
     // Near-ties were passed: the next vertex may be the farther one.
     if (doubt && k > 1 && orient(a, b, other[(j + 1) % k]) > 0) continue;
