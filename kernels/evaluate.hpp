@@ -18,6 +18,7 @@
 #include "kernels/cone_grasp.hpp"
 #include "kernels/fixed_width_grasp.hpp"
 #include "kernels/integer_cone_grasp.hpp"
+#include "kernels/small_integer_grasp.hpp"
 #include "kernels/static_filter_grasp.hpp"
 #include "predicates/precision.hpp"
 
@@ -71,11 +72,16 @@ template <class Kernel>
 struct is_exact_on_integers<Kernel, std::void_t<decltype(Kernel::exact_on_integers)>>
     : std::bool_constant<Kernel::exact_on_integers> {};
 
-// Integers that fit a fixed width (kernels/fixed_width_grasp.hpp) are
-// decided on the stack; GMP decides the rest.
+// Integers that fit a fixed width are decided on the stack, built from the
+// input's limbs where its odd parts are short (kernels/small_integer_grasp.hpp),
+// else through GMP (kernels/fixed_width_grasp.hpp); GMP decides the rest.
 template <class Kernel>
 bool exact_force_closure(const Kernel& kernel, const Grasp& g, FilterStats* stats = nullptr) {
   if constexpr (is_exact_on_integers<Kernel>::value) {
+    if (const std::optional<bool> small = small_integer_force_closure(kernel, g)) {
+      count_stage(stats, FilterStage::ExactFixed);
+      return *small;
+    }
     if (const std::optional<bool> fixed = fixed_width_force_closure(kernel, g)) {
       count_stage(stats, FilterStage::ExactFixed);
       return *fixed;
@@ -213,6 +219,16 @@ struct Evaluate<precision::Filtered> {
           count_stage(stats, FilterStage::Static);
           return verdict(fc);
         } catch (const Uncertain&) {  // the semi-static stage tries next
+        }
+      }
+      // Mostly an exact zero (a degenerate grasp), which no inexact stage
+      // certifies: on small integers the exact answer costs less than
+      // trying them (kernels/small_integer_grasp.hpp).
+      if constexpr (is_exact_on_integers<Kernel>::value) {
+        if (const std::optional<bool> fc = small_integer_force_closure(kernel, g, 127)) {
+          count_stage(stats, FilterStage::ExactFixed);
+          if (stats) ++stats->fallbacks;
+          return verdict(*fc);
         }
       }
     }

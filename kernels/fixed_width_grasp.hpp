@@ -124,14 +124,19 @@ inline std::optional<ConeGrasp<WideInt>> to_fixed_width_grasp(const Grasp& g) {
   }
 }
 
-// The limbs NS-hom needs on this integer grasp (the bound above).
-inline int fixed_width_limbs(const ConeGrasp<WideInt>& g) {
+// The limbs NS-hom needs on this integer grasp: all of it (the bound
+// above), and its generic path alone (torques and orientations, below
+// 2^(p+3e+8)), which is all most grasps take.
+struct FixedWidthLimbs {
+  int generic = 0, all = 0;
+};
+inline FixedWidthLimbs fixed_width_limbs(const ConeGrasp<WideInt>& g) {
   int p = 0, e = 0;
   for (const auto& c : g.c) {
     p = std::max({p, c.x.bit_length(), c.y.bit_length()});
     e = std::max({e, c.lx.bit_length(), c.ly.bit_length(), c.rx.bit_length(), c.ry.bit_length()});
   }
-  return fixed_width_limbs(p, e);
+  return {(p + 3 * e + 8 + 63) / 64, fixed_width_limbs(p, e)};
 }
 
 template <int K>
@@ -156,13 +161,18 @@ template <class Kernel>
 std::optional<bool> fixed_width_force_closure(const Kernel& kernel, const Grasp& g) {
   const std::optional<ConeGrasp<WideInt>> wide = to_fixed_width_grasp(g);
   if (!wide) return std::nullopt;
-  const int limbs = fixed_width_limbs(*wide);
-  try {
-    if (limbs <= 4) return kernel(narrowed<4>(*wide));
-    if (limbs <= 8) return kernel(narrowed<8>(*wide));
-    if (limbs <= 12) return kernel(narrowed<12>(*wide));
-    if (limbs <= kFixedWidthMaxLimbs) return kernel(*wide);
-  } catch (const Uncertain&) {  // an overflow the bound rules out: GMP decides
+  // First at the generic path's width: a degenerate path that outgrows it
+  // throws on the overflow, and the grasp is decided again at the full one.
+  const FixedWidthLimbs need = fixed_width_limbs(*wide);
+  for (const int limbs : {need.generic, need.all}) {
+    try {
+      if (limbs <= 4) return kernel(narrowed<4>(*wide));
+      if (limbs <= 8) return kernel(narrowed<8>(*wide));
+      if (limbs <= 12) return kernel(narrowed<12>(*wide));
+      if (limbs <= kFixedWidthMaxLimbs) return kernel(*wide);
+    } catch (const Uncertain&) {  // an overflow: wider, or GMP decides
+    }
+    if (need.generic == need.all) break;
   }
   return std::nullopt;
 }

@@ -75,7 +75,10 @@ class FixedInt {
     // The product has n or n - 1 limbs; its top limb may only be written
     // when it fits (one spare limb of room below).
     if (n - 1 > K) throw Uncertain();
-    Limb out[K + 1] = {};
+    // Only the limbs the product can reach are cleared: K + 1 of them cost
+    // more than the product itself on short operands.
+    Limb out[K + 1];
+    for (int i = 0, top = std::min(n, K + 1); i < top; ++i) out[i] = 0;
     for (int i = 0; i < a.n_; ++i) {
       unsigned __int128 carry = 0;
       const unsigned __int128 ai = a.limb_[i];

@@ -139,15 +139,24 @@ TEST_CASE("the fixed-width stage is exact at its largest bit lengths and refuses
       const std::optional<bool> v = fc::fixed_width_force_closure(NsHomogeneousKernel{}, g);
       REQUIRE(v);
       REQUIRE(*v == gmp_ns_hom(g));
-      // One more bit of position, or of edge: refused, GMP decides.
-      CHECK_FALSE(fc::fixed_width_force_closure(NsHomogeneousKernel{}, integer_grasp(rng, p + 1, e, degenerate)));
-      CHECK_FALSE(fc::fixed_width_force_closure(NsHomogeneousKernel{}, integer_grasp(rng, p, e + 1, degenerate)));
+      // One more bit of position, or of edge: past the full bound, the
+      // stage decides only when the generic path's bound (p + 3e + 8 bits)
+      // suffices, and then it must still be right.
+      for (const Grasp& h : {integer_grasp(rng, p + 1, e, degenerate), integer_grasp(rng, p, e + 1, degenerate)})
+        if (const std::optional<bool> w = fc::fixed_width_force_closure(NsHomogeneousKernel{}, h)) REQUIRE(*w == gmp_ns_hom(h));
     }
+  }
+  // Past the generic path's bound too: refused, GMP decides.
+  const std::pair<int, int> generic_limits[] = {{200, 272}, {1016, 0}};
+  for (const auto& [p, e] : generic_limits) {
+    REQUIRE(p + 3 * (e + 1) + 8 > 64 * fc::kFixedWidthMaxLimbs);
+    for (int t = 0; t < 20; ++t)
+      CHECK_FALSE(fc::fixed_width_force_closure(NsHomogeneousKernel{}, integer_grasp(rng, p + 1, e + 1, t % 2 == 0)));
   }
   // And the exact policy counts which exact stage decided.
   fc::FilterStats stats;
   fc::evaluate<fc::precision::Exact>(NsHomogeneousKernel{}, integer_grasp(rng, 200, 154, false), &stats);
-  fc::evaluate<fc::precision::Exact>(NsHomogeneousKernel{}, integer_grasp(rng, 201, 154, false), &stats);
+  fc::evaluate<fc::precision::Exact>(NsHomogeneousKernel{}, integer_grasp(rng, 201, 273, false), &stats);
   CHECK(stats.decided_by(fc::FilterStage::ExactFixed) == 1);
   CHECK(stats.decided_by(fc::FilterStage::ExactGmp) == 1);
 }

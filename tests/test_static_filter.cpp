@@ -154,28 +154,46 @@ TEST_CASE("each filter stage can be made to decide, and the stats name it", "[st
     const auto grasps = fc::circle_grasps(20, 1, mpq_class(100), mpq_class(1120, 6351));
     for (const Grasp& g : grasps) CHECK(decided_stage(g) == FilterStage::Static);
   }
-  SECTION("below the static range: positions near 2^-950") {
+  SECTION("below the static range: positions near 2^-950, small integers") {
     // Below the static filter's range (a group's largest number must be at
-    // least 2^-900, so that scaling cannot magnify an underflow): a later
-    // stage decides. (Which one is not pinned: on this grasp it was GMP, not
-    // the semi-static stage that was meant to; a grasp that forces the
-    // semi-static stage is still to be built.)
+    // least 2^-900, so that scaling cannot magnify an underflow). On numbers
+    // of a few bits the exact small-integer stage comes next: powers of two
+    // cost it nothing (contact 1's right edge has an exactly zero torque).
     Grasp g = grasp(cone("0", "0", "1", "1", "1", "-1"), cone("1", "1/2", "-1", "1", "-1", "-1/2"),
                     cone("-1", "1/4", "3/4", "1", "1/2", "-1"));
     for (fc::Contact& c : g.contacts) {
       c.x *= fc::power_of_two(-950);
       c.y *= fc::power_of_two(-950);
     }
-    CHECK(decided_stage(g) != FilterStage::Static);
+    CHECK(decided_stage(g) == FilterStage::ExactFixed);
     CHECK(filtered(g) == gmp_ns_hom(g));
+  }
+  SECTION("semi-static: circle grasps with positions near 2^-943") {
+    // The static filter refuses the range (above); the circle's rationals
+    // have odd parts of some 65 bits, which the small-integer stage
+    // refuses; the grasps are generic, and the semi-static stage, which
+    // rescales normal doubles to unit size, decides them.
+    int semi_static = 0;
+    for (Grasp g : fc::circle_grasps(20, 3, mpq_class(100), mpq_class(1120, 6351))) {
+      for (fc::Contact& c : g.contacts) {
+        c.x *= fc::power_of_two(-950);
+        c.y *= fc::power_of_two(-950);
+      }
+      REQUIRE_FALSE(fc::small_integer_force_closure(NsHomogeneousKernel{}, g, 127));
+      semi_static += decided_stage(g) == FilterStage::SemiStatic;
+      CHECK(filtered(g) == gmp_ns_hom(g));
+    }
+    CHECK(semi_static == 20);
   }
   SECTION("bounded: a torque of 2^-50 from exact inputs near 1") {
     // dx ly - dy lx = 1 - (1 + 2^-50): the semi-static bound, 2^-47 of the
     // magnitudes, cannot see it; BoundedDouble, a few ulps of the
     // computed results, can.
+    // Contact 2's x is -(1 + 2^-70): an odd part of 71 bits, which the
+    // small-integer stage refuses, so that the inexact stages are tried.
     const Grasp g = grasp(cone("0", "0", "1", "1/4", "-1/4", "1"),
                           cone("1", "1125899906842625/1125899906842624", "1", "1", "-1", "-1/2"),
-                          cone("-1", "1/4", "3/4", "1", "1/2", "-1"));
+                          cone("-1180591620717411303425/1180591620717411303424", "1/4", "3/4", "1", "1/2", "-1"));
     CHECK(decided_stage(g) == FilterStage::Bounded);
     CHECK(filtered(g) == gmp_ns_hom(g));
   }
@@ -186,12 +204,15 @@ TEST_CASE("each filter stage can be made to decide, and the stats name it", "[st
     CHECK(decided_stage(g) == FilterStage::ExactFixed);
     CHECK(filtered(g) == gmp_ns_hom(g));
   }
-  SECTION("exact, GMP: the same zero torque with positions times 2^900") {
+  SECTION("exact, GMP: the same zero torque with positions times 2^1100 + 1") {
+    // Past the fixed width's generic bound (p + 3e + 8 > 1024 bits); a power
+    // of two alone would cost the small-integer stage nothing.
     Grasp g = grasp(cone("0", "0", "1", "1/4", "-1/4", "1"), cone("1", "1", "1", "1", "-1", "1/3"),
                     cone("-1", "1/4", "3/4", "1", "1/2", "-1"));
+    const mpq_class big((mpz_class(1) << 1100) + 1);
     for (fc::Contact& c : g.contacts) {
-      c.x *= fc::power_of_two(900);
-      c.y *= fc::power_of_two(900);
+      c.x *= big;
+      c.y *= big;
     }
     CHECK(decided_stage(g) == FilterStage::ExactGmp);
     CHECK(filtered(g) == gmp_ns_hom(g));
