@@ -213,7 +213,7 @@ struct Evaluate<precision::Filtered> {
     if (stats) ++stats->evaluations;
     if constexpr (has_static_filter<Kernel>::value) {
       ConeGrasp<StaticFilterDouble> unit;
-      if (to_static_filter_grasp(fast, unit)) {
+      if (to_static_filter_grasp(fast, unit) && static_torques_certain(unit)) {
         try {
           const bool fc = kernel(unit);
           count_stage(stats, FilterStage::Static);

@@ -87,4 +87,22 @@ bool to_static_filter_grasp(const ConeGrasp<NT>& in, ConeGrasp<StaticFilterDoubl
   return ok && finite == 0.0;
 }
 
+// False when one of the four torques NS-hom's step 2 takes about contact 0
+// (its default origin) is within the static bound, which is exactly when
+// the static kernel would throw on it: the same expression in the same
+// double operations. A zero torque (a dual point at infinity, a repeated
+// contact) is the commonest degeneracy, and a C++ throw costs some twenty
+// double builds of NS-hom, so the filtered policy asks this first.
+inline bool static_torques_certain(const ConeGrasp<StaticFilterDouble>& g) {
+  const auto& o = g.c[0];
+  bool certain = true;
+  for (int i = 1; i < 3; ++i) {
+    const auto& c = g.c[i];
+    const double dx = (c.x - o.x).value(), dy = (c.y - o.y).value();
+    for (const double t : {dx * c.ly.value() - dy * c.lx.value(), dx * c.ry.value() - dy * c.rx.value()})
+      certain &= t > StaticFilterDouble::kTorque || t < -StaticFilterDouble::kTorque;
+  }
+  return certain;
+}
+
 }  // namespace fc

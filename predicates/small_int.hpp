@@ -52,12 +52,17 @@ class SmallInt {
   friend SmallInt operator-(SmallInt a) { return of(-a.v_); }  // kMin is never held
   friend SmallInt operator*(SmallInt a, SmallInt b) {
     SmallInt r;
+    // Factors of one signed 64-bit word each (nearly every product NS-hom
+    // forms on small grasps) cannot overflow: one multiply instruction,
+    // without the long overflow-checked sequence of the general case.
+    if (fits_long(a.v_) && fits_long(b.v_)) return of(static_cast<Word>(static_cast<long>(a.v_)) * static_cast<long>(b.v_));
     if (__builtin_mul_overflow(a.v_, b.v_, &r.v_) || r.v_ == kMin) throw Uncertain();
     return r;
   }
   friend bool operator==(SmallInt a, SmallInt b) { return a.v_ == b.v_; }
 
  private:
+  static bool fits_long(Word v) { return static_cast<Word>(static_cast<long>(v)) == v; }
   static constexpr Word kMin = static_cast<Word>(static_cast<unsigned __int128>(1) << 127);
   Word v_ = 0;
 };
