@@ -1,14 +1,15 @@
-// evaluate3<Policy>(kernel, grasp3): the 3D counterpart of evaluate.hpp, the
-// one wrapper where an uncertain sign (fc::Uncertain) is caught. The kernel is
-// a function object templated over the number type of a Grasp3View
-// (kernels/3d/ns3.hpp); the rounding of the input happens in
+// evaluate3<Policy>(kernel, grasp3): the precision policies (kernels/
+// policy_evaluation.hpp, where an uncertain sign is caught) for three 3D
+// contacts. The kernel is a function object templated over the number type
+// of a Grasp3View (kernels/3d/ns3.hpp); the rounding of the input happens in
 // to_grasp3_view<NT>.
 //   Double    taken at face value.
 //   Interval  CGAL::Interval_nt, one rounding guard per evaluation;
 //             uncertain -> Undecided.
 //   Exact     rationals (and CORE::Expr where slice roots enter).
 //   Filtered  semi-static reduction, then BoundedDouble (certified, roots
-//             included); uncertain -> the exact build on the exact input;
+//             included) where the semi-static stage cannot be used;
+//             uncertain -> the exact build on the exact input; stages and
 //             fallbacks counted.
 //   Mpfr<B>   MpfrNumber<B> (B = 0: the thread's run-time precision, set by
 //             the caller with MpfrNumber<0>::set_precision).
@@ -19,10 +20,12 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <optional>
 
 #include "corpus/3d/grasp3.hpp"
 #include "kernels/3d/grasp3_view.hpp"
-#include "kernels/evaluate.hpp"
+#include "kernels/policy_evaluation.hpp"
+#include "kernels/verdict.hpp"
 #include "predicates/precision.hpp"
 
 namespace fc {
@@ -63,35 +66,6 @@ inline Grasp3 rescaled_to_unit_size(const Grasp3& in) {
   }
   return g;
 }
-
-template <class Policy>
-struct Evaluate3 {
-  template <class Kernel>
-  static Verdict run(const Kernel& kernel, const Grasp3& g, FilterStats* = nullptr) {
-    return verdict(kernel(to_grasp3_view<typename Policy::number>(g)));
-  }
-};
-
-template <>
-struct Evaluate3<precision::Interval> {
-  template <class Kernel>
-  static Verdict run(const Kernel& kernel, const Grasp3& g, FilterStats* = nullptr) {
-    CGAL::Protect_FPU_rounding<true> upward;  // once per evaluation, not per operation
-    try {
-      return verdict(kernel(to_grasp3_view<fc::Interval>(g)));
-    } catch (const Uncertain&) {
-      return Verdict::Undecided;
-    }
-  }
-};
-
-template <>
-struct Evaluate3<precision::Exact> {
-  template <class Kernel>
-  static Verdict run(const Kernel& kernel, const Grasp3& g, FilterStats* = nullptr) {
-    return verdict(kernel(to_grasp3_view<Rational>(rescaled_to_unit_size(g))));
-  }
-};
 
 // The semi-static bound holds only while every input magnitude is 0 or in
 // [2^-100, 2^100] (predicates/semi_static_double.hpp).
@@ -154,45 +128,52 @@ inline bool rescale_to_unit_size(Grasp3View<SemiStaticDouble>& g) {
   return exact;
 }
 
-// Filtered: the reduction (a polynomial computation) with semi-static
-// bounds, the roots and the planar test in BoundedDouble certified from
-// them (kernels/3d/reduction3.hpp, lift); inputs beyond the semi-static
-// range that powers of two cannot bring into it go through BoundedDouble
-// throughout; any uncertain sign reruns the exact build.
-template <>
-struct Evaluate3<precision::Filtered> {
-  using filter_number = SemiStaticDouble;
+// The 3D grasp kind of PolicyEvaluation. Filtered: the reduction (a
+// polynomial computation) with semi-static bounds, the roots and the planar
+// test in BoundedDouble certified from them (kernels/3d/reduction3.hpp,
+// lift); inputs beyond the semi-static range that powers of two cannot bring
+// into it go through BoundedDouble throughout; a sign the semi-static stage
+// leaves uncertain reruns the exact build (BoundedDouble would rarely do
+// better on the same near-degenerate reduction).
+struct Grasps3 {
+  using Input = Grasp3;
+  template <class NT>
+  static Grasp3View<NT> rounded(const Grasp3& g) {
+    return to_grasp3_view<NT>(g);
+  }
+  template <class Kernel>
+  using filter_number_for = SemiStaticDouble;
+  struct Names {
+    using filter_number = SemiStaticDouble;
+  };
+  static constexpr bool bounded_after_uncertain = false;
+
+  static bool in_semi_static_range(const Grasp3View<SemiStaticDouble>& g) { return semi_static_range_ok(g); }
+  static bool rescale_to_unit_size(Grasp3View<SemiStaticDouble>& g) { return fc::rescale_to_unit_size(g); }
 
   template <class Kernel>
-  static Verdict run(const Kernel& kernel, const Grasp3& g, FilterStats* stats = nullptr) {
-    return run_prepared(kernel, to_grasp3_view<filter_number>(g), g, stats);
+  static constexpr bool static_stage_for = false;
+  template <class Kernel, class Fast>
+  static std::optional<bool> static_stage(const Kernel&, const Fast&) {
+    return std::nullopt;
   }
-  // For callers (benchmarks, campaigns) that convert the input once: `fast`
-  // is to_grasp3_view<filter_number>(g).
+
   template <class Kernel>
-  static Verdict run_prepared(const Kernel& kernel, const Grasp3View<filter_number>& fast, const Grasp3& g,
-                              FilterStats* stats = nullptr) {
-    return run_prepared_lazy(kernel, fast, [&g]() -> const Grasp3& { return g; }, stats);
+  static constexpr bool certified_stage_for = false;
+  template <class Kernel, class Fast, class Exact>
+  static std::optional<bool> certified_stage(const Kernel&, const Fast&, const Exact&) {
+    return std::nullopt;
   }
-  // The same, for callers that hold no Grasp3 per grasp (the 3D study's
-  // loops over millions of triples of one contact set): `exact()` returns
-  // the exact grasp and is called only when the semi-static stage cannot
-  // decide or cannot be used.
-  template <class Kernel, class ExactGrasp>
-  static Verdict run_prepared_lazy(const Kernel& kernel, const Grasp3View<filter_number>& fast, ExactGrasp&& exact,
-                                   FilterStats* stats = nullptr) {
-    if (stats) ++stats->evaluations;
-    try {
-      if (semi_static_range_ok(fast)) return verdict(kernel(fast));
-      Grasp3View<filter_number> unit = fast;
-      if (rescale_to_unit_size(unit) && semi_static_range_ok(unit)) return verdict(kernel(unit));
-      return verdict(kernel(to_grasp3_view<BoundedDouble>(exact())));
-    } catch (const Uncertain&) {
-    }
-    if (stats) ++stats->fallbacks;
-    return Evaluate3<precision::Exact>::run(kernel, exact());
+
+  template <class Kernel>
+  static bool exact(const Kernel& kernel, const Grasp3& g, FilterStats* stats) {
+    count_stage(stats, FilterStage::ExactGmp);
+    return kernel(to_grasp3_view<Rational>(rescaled_to_unit_size(g)));
   }
 };
+
+template <class Policy>
+using Evaluate3 = PolicyEvaluation<Grasps3, Policy>;
 
 template <class Policy, class Kernel>
 Verdict evaluate3(const Kernel& kernel, const Grasp3& g, FilterStats* stats = nullptr) {

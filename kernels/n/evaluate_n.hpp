@@ -1,103 +1,107 @@
-// evaluate_n<Policy>(kernel, grasp): the precision policies for N-contact
-// kernels. The same contract as kernels/evaluate.hpp, whose Verdict,
-// FilterStats and kernel traits (division_free, exact_on_integers) it
-// uses: only the grasp type differs (an NGrasp, rounded by to_n_cone_grasp).
-//   Double, Mpfr<B>  the kernel on the rounded input;
-//   Interval         one rounding guard per evaluation; uncertain -> Undecided;
-//   Exact            GMP integers when the kernel takes integer wrenches
-//                    (integer_n_wrenches), else rationals;
-//   Filtered         a division-free kernel first in SemiStaticDouble (when
-//                    every input magnitude is in its safe range), any other
-//                    in BoundedDouble; uncertain -> the exact build on the
-//                    exact input, counted as a fallback.
+// evaluate_n<Policy>(kernel, grasp): the precision policies (kernels/
+// policy_evaluation.hpp, where an uncertain sign is caught and the filter's
+// stages are counted) for N-contact kernels. What this grasp kind adds:
+//   rounding      to_n_cone_grasp (kernels/n/n_cone_grasp.hpp);
+//   semi-static   a division-free kernel's first stage, on the input brought
+//                 to unit size by powers of two when it is beyond the
+//                 semi-static range (kernels/unit_size.hpp: positions by one
+//                 common 2^a, each edge by its own 2^b, the argument of the
+//                 three-contact stage, which holds for any number of
+//                 contacts); any other kernel starts in BoundedDouble;
+//   certified     after an uncertain semi-static run of a kernel that takes
+//                 its signs through ns-n's point predicates: each uncertain
+//                 predicate decided alone exactly (kernels/n/certified_n.hpp);
+//   exact         integer wrenches (integer_n_wrenches) for a kernel that
+//                 takes them: fixed-width stack integers when their bit
+//                 lengths fit (kernels/n/fixed_width_n.hpp), else GMP;
+//                 other kernels: rationals.
 #pragma once
 
-#include <CGAL/FPU.h>
-
+#include <optional>
 #include <type_traits>
 
 #include "corpus/n/n_grasp.hpp"
-#include "kernels/evaluate.hpp"
+#include "kernels/n/certified_n.hpp"
+#include "kernels/n/fixed_width_n.hpp"
 #include "kernels/n/n_cone_grasp.hpp"
+#include "kernels/policy_evaluation.hpp"
+#include "kernels/unit_size.hpp"
+#include "kernels/verdict.hpp"
 #include "predicates/precision.hpp"
 
 namespace fc {
 
 template <class Kernel>
-bool exact_force_closure_n(const Kernel& kernel, const NGrasp& g) {
+bool exact_force_closure_n(const Kernel& kernel, const NGrasp& g, FilterStats* stats = nullptr) {
   if constexpr (is_exact_on_integers<Kernel>::value) {
+    if (const std::optional<bool> fixed = fixed_width_n_force_closure(kernel, g)) {
+      count_stage(stats, FilterStage::ExactFixed);
+      return *fixed;
+    }
+    count_stage(stats, FilterStage::ExactGmp);
     return kernel(integer_n_wrenches(g));
   } else {
+    count_stage(stats, FilterStage::ExactGmp);
     return kernel(to_n_cone_grasp<Rational>(g));
   }
 }
 
-// The semi-static bound holds only for inputs of moderate magnitude; a grasp
-// outside goes straight to the exact build.
 inline bool semi_static_range_ok(const NConeGrasp<SemiStaticDouble>& g) {
-  bool ok = true;
-  for (const auto& k : g.c)
-    for (const SemiStaticDouble* v : {&k.cone.x, &k.cone.y, &k.cone.lx, &k.cone.ly, &k.cone.rx, &k.cone.ry})
-      ok &= SemiStaticDouble::in_safe_range(v->magnitude());
-  return ok;
+  return cones_in_semi_static_range(g.c, [](auto& k) -> auto& { return k.cone; });
 }
 
+// The unit-size rescale of kernels/unit_size.hpp, in place; false where it
+// refuses (g is then partly scaled: the filtered policy scales a copy).
+inline bool rescale_to_unit_size(NConeGrasp<SemiStaticDouble>& g) {
+  return rescale_cones_to_unit_size(g.c, [](auto& k) -> auto& { return k.cone; });
+}
+
+// The N-contact grasp kind of PolicyEvaluation.
+struct NGrasps {
+  using Input = NGrasp;
+  template <class NT>
+  static NConeGrasp<NT> rounded(const NGrasp& g) {
+    return to_n_cone_grasp<NT>(g);
+  }
+  template <class Kernel>
+  using filter_number_for = std::conditional_t<is_division_free<Kernel>::value, SemiStaticDouble, BoundedDouble>;
+  struct Names {
+    template <class Kernel>
+    using filter_number = filter_number_for<Kernel>;
+  };
+  // After an uncertain semi-static sign the grasp goes to the exact stages:
+  // at large N a BoundedDouble rerun costs several double runs and rarely
+  // certifies what the semi-static bound could not.
+  static constexpr bool bounded_after_uncertain = false;
+
+  static bool in_semi_static_range(const NConeGrasp<SemiStaticDouble>& g) { return semi_static_range_ok(g); }
+  static bool rescale_to_unit_size(NConeGrasp<SemiStaticDouble>& g) { return fc::rescale_to_unit_size(g); }
+
+  template <class Kernel>
+  static constexpr bool static_stage_for = false;
+  template <class Kernel, class Fast>
+  static std::optional<bool> static_stage(const Kernel&, const Fast&) {
+    return std::nullopt;
+  }
+
+  // After an uncertain semi-static run, the same run with each uncertain
+  // predicate decided alone exactly (kernels/n/certified_n.hpp).
+  template <class Kernel>
+  static constexpr bool certified_stage_for = certifies_predicates<Kernel>::value;
+  template <class Kernel>
+  static std::optional<bool> certified_stage(const Kernel& kernel, const NConeGrasp<SemiStaticDouble>& semi_static,
+                                             const NGrasp& g) {
+    return certified_force_closure(kernel, semi_static, g);
+  }
+
+  template <class Kernel>
+  static bool exact(const Kernel& kernel, const NGrasp& g, FilterStats* stats) {
+    return exact_force_closure_n(kernel, g, stats);
+  }
+};
+
 template <class Policy>
-struct EvaluateN {
-  template <class Kernel>
-  static Verdict run(const Kernel& kernel, const NGrasp& g, FilterStats* = nullptr) {
-    return verdict(kernel(to_n_cone_grasp<typename Policy::number>(g)));
-  }
-};
-
-template <>
-struct EvaluateN<precision::Exact> {
-  template <class Kernel>
-  static Verdict run(const Kernel& kernel, const NGrasp& g, FilterStats* = nullptr) {
-    return verdict(exact_force_closure_n(kernel, g));
-  }
-};
-
-template <>
-struct EvaluateN<precision::Interval> {
-  template <class Kernel>
-  static Verdict run(const Kernel& kernel, const NGrasp& g, FilterStats* = nullptr) {
-    CGAL::Protect_FPU_rounding<true> upward;  // once per evaluation, not per operation
-    try {
-      return verdict(kernel(to_n_cone_grasp<fc::Interval>(g)));
-    } catch (const Uncertain&) {
-      return Verdict::Undecided;
-    }
-  }
-};
-
-template <>
-struct EvaluateN<precision::Filtered> {
-  template <class Kernel>
-  using filter_number = std::conditional_t<is_division_free<Kernel>::value, SemiStaticDouble, BoundedDouble>;
-
-  template <class Kernel>
-  static Verdict run(const Kernel& kernel, const NGrasp& g, FilterStats* stats = nullptr) {
-    return run_prepared(kernel, to_n_cone_grasp<filter_number<Kernel>>(g), g, stats);
-  }
-  // For callers that convert the input once (the benchmark): `fast` is
-  // to_n_cone_grasp<filter_number<Kernel>>(g).
-  template <class Kernel>
-  static Verdict run_prepared(const Kernel& kernel, const NConeGrasp<filter_number<Kernel>>& fast, const NGrasp& g,
-                              FilterStats* stats = nullptr) {
-    if (stats) ++stats->evaluations;
-    bool usable = true;
-    if constexpr (is_division_free<Kernel>::value) usable = semi_static_range_ok(fast);
-    if (usable) {
-      try {
-        return verdict(kernel(fast));
-      } catch (const Uncertain&) {
-      }
-    }
-    if (stats) ++stats->fallbacks;
-    return verdict(exact_force_closure_n(kernel, g));
-  }
-};
+using EvaluateN = PolicyEvaluation<NGrasps, Policy>;
 
 template <class Policy, class Kernel>
 Verdict evaluate_n(const Kernel& kernel, const NGrasp& g, FilterStats* stats = nullptr) {

@@ -54,6 +54,7 @@
 #include <vector>
 
 #include "kernels/n/direction_cone.hpp"
+#include "kernels/n/dual_predicates_n.hpp"
 #include "kernels/n/dual_hull.hpp"
 #include "kernels/n/n_cone_grasp.hpp"
 
@@ -81,18 +82,16 @@ namespace ns_n_detail {
 template <class NT>
 using HP = HomogeneousPoint<NT>;
 
-// The sign of how much farther left of the line with (a x a') = l the point
-// q2 lies than q1: l.q / q.w compared without dividing (the w's are
-// positive). Which of two nearly equally far vertices the calipers keep
-// does not matter, only that the one kept is certainly inside when some
-// vertex is; so an uncertain comparison here (a number type that cannot
-// decide, fc::Uncertain) is not passed on: it sets *doubt, and the caller
-// passes Uncertain on only if it would otherwise conclude "separated".
+// farther_left_sign (kernels/n/dual_predicates_n.hpp) for the calipers.
+// Which of two nearly equally far vertices the calipers keep does not
+// matter, only that the one kept is certainly inside when some vertex is; so
+// an uncertain comparison here (a number type that cannot decide,
+// fc::Uncertain) is not passed on: it sets *doubt, and the caller passes
+// Uncertain on only if it would otherwise conclude "separated".
 template <class NT>
-int farther_left(const NT& lx, const NT& ly, const HP<NT>& q1, const HP<NT>& q2, bool* doubt) {
-  const NT d = lx * NT(q2.x * q1.w - q1.x * q2.w) + ly * NT(q2.y * q1.w - q1.y * q2.w);
+int farther_left(const HP<NT>& a, const HP<NT>& b, const HP<NT>& q1, const HP<NT>& q2, bool* doubt) {
   try {
-    return sign(d);
+    return farther_left_sign(a, b, q1, q2);
   } catch (const Uncertain&) {
     *doubt = true;
     return 0;
@@ -112,17 +111,16 @@ bool every_edge_has_other_inside(const std::vector<HP<NT>>& h, const std::vector
   for (std::size_t i = 0; i < m; ++i) {
     const HP<NT>& a = h[i];
     const HP<NT>& b = h[(i + 1) % m];
-    const NT lx = a.y * b.w - a.w * b.y, ly = a.w * b.x - a.x * b.w;  // of a x b
     bool doubt = false;
     if (calipers && i > 0) {
       // The farthest vertex for this edge is at or after the previous one;
       // advance only on a certain gain, so j never passes the farthest.
-      for (std::size_t steps = 0; steps < k && farther_left(lx, ly, other[j], other[(j + 1) % k], &doubt) > 0; ++steps)
+      for (std::size_t steps = 0; steps < k && farther_left(a, b, other[j], other[(j + 1) % k], &doubt) > 0; ++steps)
         j = (j + 1) % k;
     } else {
       j = 0;
       for (std::size_t t = 1; t < k; ++t)
-        if (farther_left(lx, ly, other[j], other[t], &doubt) > 0) j = t;
+        if (farther_left(a, b, other[j], other[t], &doubt) > 0) j = t;
     }
     if (!wanted(a, b) || orient(a, b, other[j]) > 0) continue;
     // Near-ties were passed: the next vertex may be the farther one.
@@ -137,10 +135,8 @@ bool every_edge_has_other_inside(const std::vector<HP<NT>>& h, const std::vector
 // B of n.x, the values n.x = (n . (x, y)) / w compared cross-multiplied.
 template <class NT>
 bool direction_has_overlap(const NT& nx, const NT& ny, const std::vector<HP<NT>>& a, const std::vector<HP<NT>>& b) {
-  auto value = [&](const HP<NT>& p) { return NT(nx * p.x + ny * p.y); };
-  auto greater = [&](const HP<NT>& p, const HP<NT>& q) {  // n.p/p.w > n.q/q.w
-    return sign(NT(value(p) * q.w - value(q) * p.w)) > 0;
-  };
+  const Direction<NT> n{nx, ny};
+  auto greater = [&](const HP<NT>& p, const HP<NT>& q) { return support_order_sign(n, p, q) > 0; };
   std::size_t ia = 0, ib = 0;
   for (std::size_t t = 1; t < a.size(); ++t)
     if (greater(a[t], a[ia])) ia = t;
@@ -237,6 +233,10 @@ struct NsNKernel {
   // Each wrench times its own positive number: the rays are unchanged, so
   // the exact build may run on integer wrenches (integer_n_wrenches).
   static constexpr bool exact_on_integers = true;
+  // Every sign is an input's or one of the point predicates of
+  // kernels/n/dual_predicates_n.hpp, orient or compare_xy: the certified
+  // stage (kernels/n/certified_n.hpp) may decide them one by one.
+  static constexpr bool certifies_predicates = true;
   template <class NT>
   bool operator()(const NConeGrasp<NT>& g) const { return ns_n_force_closure(g); }
   template <class NT>
