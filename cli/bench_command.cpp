@@ -10,12 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "cli/bench_batch.hpp"
 #include "cli/bench_contacts.hpp"
 #include "cli/bench_table.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "corpus/circle_sampler.hpp"
 #include "corpus/degenerate_corpus.hpp"
+#include "kernels/batch/force_closure_batch.hpp"
 #include "kernels/evaluate.hpp"
 #include "kernels/hull_exact.hpp"
 #include "kernels/ns/ns.hpp"
@@ -34,12 +36,16 @@ const char* const kDescription =
     "each family of `fcstudy corpus families`): one-grasp ns per test in double,\n"
     "filtered and exact, and the share of grasps each stage of the filtered policy\n"
     "decided (static, semi-static, bounded, exact on fixed-width integers, exact\n"
-    "in GMP).";
+    "in GMP). Last, one grasp at a time against the batch API for every policy\n"
+    "(double, interval, filtered, exact, mpfr:80), on the grasps rounded to\n"
+    "doubles: ns-hom and ns on the circle grasps, ns-hom on each family's.";
 
 const char* const kFooter =
     "Files: --csv and --json hold one row a kernel and precision: kernel, precision,\n"
     "grasps, ns_per_test, ratio_to_ns_double, force_closure, fallbacks (the JSON adds\n"
-    "the run's grasps and seed, and \"families\": the per-family rows). --stages-csv\n"
+    "the run's grasps and seed, and \"families\": the per-family rows); the batch\n"
+    "comparison's rows follow, with columns family and mode (one-grasp, batch).\n"
+    "--stages-csv\n"
     "holds one row a family: kernel, family, grasps, double_ns, filtered_ns,\n"
     "filtered_over_double, exact_grasps, exact_ns, decided_<stage> for each stage.";
 
@@ -113,7 +119,7 @@ int run_bench(const Options& o) {
   const std::size_t slow_n = std::min(o.slow_n, n);
 
   std::fprintf(stderr, "bench: generating %zu grasps (seed %llu)...\n", n, static_cast<unsigned long long>(seed));
-  const std::vector<Grasp> grasps = circle_grasps(n, seed, mpq_class(100), mpq_class(1120, 6351));
+  std::vector<Grasp> grasps = circle_grasps(n, seed, mpq_class(100), mpq_class(1120, 6351));
   std::vector<ConeGrasp<double>> as_double(n);
   std::vector<ConeGrasp<BoundedDouble>> as_bounded(n);
   std::vector<ConeGrasp<SemiStaticDouble>> as_semi_static(n);
@@ -193,6 +199,7 @@ int run_bench(const Options& o) {
 
   // ns-hom per family: the circle grasps above, then each corpus family.
   std::vector<StageRow> stage_rows;
+  std::vector<std::pair<std::string, std::vector<Grasp>>> family_doubles;  // for the batch rows
   if (o.family_n > 0) {
     const std::size_t circle = std::min(n, o.family_n);
     stage_rows.push_back(family_row("circle", std::vector<Grasp>(grasps.begin(), grasps.begin() + circle),
@@ -209,12 +216,30 @@ int run_bench(const Options& o) {
         fs[i] = to_cone_grasp<SemiStaticDouble>(fg[i]);
       }
       stage_rows.push_back(family_row(f.name, fg, fd, fs));
+      family_doubles.emplace_back(f.name, rounded_to_doubles(std::move(fg)));
     }
     std::printf("\nns-hom per family (%zu grasps each, seed %llu; exact on the first 'exact' of them):\n"
                 "ns per test in each policy, and the share of grasps each filter stage decided\n\n",
                 o.family_n, static_cast<unsigned long long>(seed));
     print_stage_table(stage_rows, stage_names());
   }
+
+  // One grasp at a time against the batch, every policy, on the grasps
+  // rounded to doubles (what a float64 caller hands the batch): the circle
+  // grasps for ns-hom and ns, then each family's for ns-hom.
+  std::vector<BenchRow> batch;
+  {
+    const std::vector<Grasp> circle = rounded_to_doubles(std::move(grasps));
+    for (const char* kernel : {"ns-hom", "ns"})
+      for (BenchRow& r : batch_rows(kernel, "circle", circle, 1.0)) batch.push_back(std::move(r));
+  }
+  for (const auto& [name, fg] : family_doubles)
+    for (BenchRow& r : batch_rows("ns-hom", name, fg, 0.25)) batch.push_back(std::move(r));
+  std::printf("\nOne grasp at a time against the batch (lanes: %s), the grasps rounded to doubles;\n"
+              "ns per test, and the batch's fallbacks (lanes it handed to the one-grasp path's exact stages)\n\n",
+              batch_lanes_target());
+  print_batch_table(batch);
+  rows.insert(rows.end(), batch.begin(), batch.end());
 
   if (!o.csv_path.empty()) write_bench_csv(o.csv_path, rows);
   if (!o.stages_csv_path.empty()) write_stage_csv(o.stages_csv_path, stage_rows, stage_names());

@@ -32,6 +32,13 @@ bool any_contacts(const std::vector<BenchRow>& rows) {
   return std::any_of(rows.begin(), rows.end(), [](const BenchRow& r) { return r.contacts != 0; });
 }
 
+bool any_mode(const std::vector<BenchRow>& rows) {
+  return std::any_of(rows.begin(), rows.end(), [](const BenchRow& r) { return !r.mode.empty(); });
+}
+
+std::string mode_of(const BenchRow& r) { return r.mode.empty() ? "one-grasp" : r.mode; }
+std::string family_of(const BenchRow& r) { return r.family.empty() ? "circle" : r.family; }
+
 void write_text(const std::string& path, const std::string& content) {
   std::ofstream f(path, std::ios::binary);
   f << content;
@@ -77,17 +84,19 @@ void print_bench_table(const std::vector<BenchRow>& rows, const std::function<do
 }
 
 void write_bench_csv(const std::string& path, const std::vector<BenchRow>& rows) {
-  const bool sized = any_contacts(rows);
+  const bool sized = any_contacts(rows), moded = any_mode(rows);
   std::ostringstream f;
   std::vector<std::string> head{"kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure",
                                 "fallbacks"};
   if (sized) head.insert(head.begin(), "contacts");
+  if (moded) head.insert(head.end(), {"family", "mode"});
   write_csv_row(f, head);
   for (const BenchRow& r : rows) {
     std::vector<std::string> row{r.kernel, r.precision, std::to_string(r.grasps), text(r.ns_per_test),
                                  text(r.ns_per_test / base_of(rows, r)), std::to_string(r.force_closure),
                                  std::to_string(r.fallbacks)};
     if (sized) row.insert(row.begin(), std::to_string(r.contacts));
+    if (moded) row.insert(row.end(), {family_of(r), mode_of(r)});
     write_csv_row(f, row);
   }
   write_text(path, f.str());
@@ -96,7 +105,7 @@ void write_bench_csv(const std::string& path, const std::vector<BenchRow>& rows)
 namespace {
 
 Json bench_json(const std::vector<BenchRow>& rows, std::size_t grasps, std::uint64_t seed) {
-  const bool sized = any_contacts(rows);
+  const bool sized = any_contacts(rows), moded = any_mode(rows);
   Json out;
   out["grasps"] = grasps;
   out["seed"] = seed;
@@ -110,6 +119,10 @@ Json bench_json(const std::vector<BenchRow>& rows, std::size_t grasps, std::uint
                 {"force_closure", r.force_closure},
                 {"fallbacks", r.fallbacks}};
     if (sized) row["contacts"] = r.contacts;
+    if (moded) {
+      row["family"] = family_of(r);
+      row["mode"] = mode_of(r);
+    }
     out["rows"].push_back(row);
   }
   return out;

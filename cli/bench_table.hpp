@@ -22,6 +22,10 @@ struct BenchRow {
   // Ratios are to the first row of the same size; the CSV and JSON carry a
   // `contacts` column when some row has one.
   std::size_t contacts = 0;
+  // The batch rows (cli/bench_batch.hpp): "one-grasp" or "batch", and the
+  // grasps' family; the CSV and JSON carry `family` and `mode` columns when
+  // some row has a mode (an empty one is a one-grasp row).
+  std::string mode, family;
 };
 
 // Best of `passes` runs of body(), which tests `n` grasps and returns how

@@ -53,7 +53,9 @@ int run_classify(const Options& o) {
     return kExitBadInput;
   }
 
-  const ClassifyRun run{"classify", o.stats, o.keep_going, o.kernel, precision.name(), /*parallel_verdicts=*/true};
+  // ns and ns-hom classify each chunk as batches, the others line by line.
+  const ClassifyRun run{"classify",        o.stats, o.keep_going, o.kernel, precision.name(),
+                        /*parallel_verdicts=*/true, /*batch_verdicts=*/has_batch_lanes(o.kernel)};
   return classify_files<Grasp>(run, o.files, parse_grasp_file_line, *classifier);
 }
 

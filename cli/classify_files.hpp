@@ -15,6 +15,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "cli/progress.hpp"
 #include "corpus/line_reader.hpp"
 #include "corpus/stream_reader.hpp"
+#include "kernels/batch/force_closure_batch.hpp"
 #include "kernels/registry.hpp"
 
 namespace fc::cli {
@@ -35,6 +37,11 @@ struct ClassifyRun {
   // each (the planar kernels are pure functions of the grasp, as the fuzz
   // campaigns already rely on); else on the calling thread, in file order.
   bool parallel_verdicts = false;
+  // Planar grasps only: the three-contact grasps of each parsed chunk are
+  // classified as batches (kernels/batch/force_closure_batch.hpp), in
+  // parallel slices; N-contact lines still go one at a time. The verdicts are
+  // the one-grasp ones; only the speed differs.
+  bool batch_verdicts = false;
 };
 
 // The --stats counters of several classifiers together.
@@ -45,6 +52,29 @@ inline void add_stats(ClassifyStats& into, const ClassifyStats& s) {
   into.filter.evaluations += s.filter.evaluations;
   into.filter.fallbacks += s.filter.fallbacks;
   into.library_precision_errors += s.library_precision_errors;
+}
+
+// The batch slice of a chunk: the three-contact grasps among outcomes[begin,
+// end) classified at once, their verdicts written back and marked.
+template <class Outcome>
+void classify_slice(const ClassifyRun& run, const PrecisionChoice& precision, std::vector<Outcome>& outcomes,
+                    std::size_t begin, std::size_t end, ClassifyStats& stats) {
+  std::vector<const Grasp*> grasps;
+  std::vector<std::size_t> where;
+  for (std::size_t i = begin; i < end; ++i) {
+    Outcome& o = outcomes[i];
+    o.grasp.batched = false;
+    if (o.blank || !o.is_grasp || o.grasp.grasp.many) continue;
+    grasps.push_back(&o.grasp.grasp);
+    where.push_back(i);
+  }
+  std::vector<Verdict> verdicts(grasps.size());
+  force_closure(Span<const Grasp* const>(grasps.data(), grasps.size()), Span<Verdict>(verdicts), run.kernel,
+                precision, &stats);
+  for (std::size_t k = 0; k < where.size(); ++k) {
+    outcomes[where[k]].grasp.verdict = verdicts[k];
+    outcomes[where[k]].grasp.batched = true;
+  }
 }
 
 // `G` is the file kind's grasp (Grasp, Grasp3), `parse` its per-line parser
@@ -79,7 +109,10 @@ int classify_files(const ClassifyRun& run, const std::vector<std::string>& files
   struct Classified {
     G grasp;
     Verdict verdict = Verdict::Undecided;
+    bool batched = false;  // verdict set by the chunk's batch
   };
+  const bool batch = run.batch_verdicts && std::is_same<G, Grasp>::value;
+  std::vector<ClassifyStats> batch_stats(options.threads);
   // Whether verdicts are still wanted: not after a bad line without
   // --keep-going. Read by the parsing threads, written only between chunks.
   bool wanted = true;
@@ -97,9 +130,22 @@ int classify_files(const ClassifyRun& run, const std::vector<std::string>& files
   };
   auto parse_and_classify = [&](std::string_view line, std::size_t column_base, Classified& out,
                                 std::string* why, bool* blank) {
+    out.batched = false;
     if (!parse(line, column_base, out.grasp, why, blank)) return false;
-    if (run.parallel_verdicts && wanted) return classify_line(classifiers[omp_get_thread_num()], out, why);
+    if (run.parallel_verdicts && !batch && wanted) return classify_line(classifiers[omp_get_thread_num()], out, why);
     return true;
+  };
+  // The chunk's slices, one batch each, in parallel.
+  auto classify_chunk = [&](auto& outcomes, std::size_t n) {
+    if constexpr (std::is_same<G, Grasp>::value) {
+      if (!batch || !wanted) return;
+      constexpr std::size_t kSlice = 2048;
+      parallel_sum((n + kSlice - 1) / kSlice, options.threads, [&](std::size_t s) -> std::uint64_t {
+        classify_slice(run, classifiers[0].precision(), outcomes, s * kSlice, std::min(n, (s + 1) * kSlice),
+                       batch_stats[omp_get_thread_num()]);
+        return 0;
+      });
+    }
   };
   auto report = [&](const ReadError& e) {
     progress.log(e.message());
@@ -123,7 +169,7 @@ int classify_files(const ClassifyRun& run, const std::vector<std::string>& files
             verdicts += '!';
           } else if (!wanted) {
             verdicts += '-';  // never printed: the run prints nothing
-          } else if (run.parallel_verdicts) {
+          } else if (o.grasp.batched || (run.parallel_verdicts && !batch)) {
             verdicts += verdict_char(o.grasp.verdict);
           } else if (std::string refused; classify_line(classifiers[0], o.grasp, &refused)) {
             verdicts += verdict_char(o.grasp.verdict);
@@ -132,7 +178,8 @@ int classify_files(const ClassifyRun& run, const std::vector<std::string>& files
             verdicts += '!';
           }
         },
-        [&](const StreamSummary& so_far) { progress.update(bytes_before + so_far.bytes); }, options);
+        [&](const StreamSummary& so_far) { progress.update(bytes_before + so_far.bytes); }, options,
+        classify_chunk);
     bytes_before += s.bytes;
     if (s.stream_error) report(*s.stream_error);
   }
@@ -155,6 +202,7 @@ int classify_files(const ClassifyRun& run, const std::vector<std::string>& files
   if (run.stats) {
     ClassifyStats s;
     for (const Classifier& c : classifiers) add_stats(s, c.stats());
+    for (const ClassifyStats& b : batch_stats) add_stats(s, b);
     std::fprintf(stderr, "kernel=%s\nprecision=%s\ngrasps=%llu\nforce_closure=%llu\nundecided=%llu\n",
                  run.kernel.c_str(), run.precision.c_str(), static_cast<unsigned long long>(s.grasps),
                  static_cast<unsigned long long>(s.force_closure), static_cast<unsigned long long>(s.undecided));

@@ -58,10 +58,18 @@ struct StreamSummary {
 // `on_line(LineOutcome<G>&)` is called on the calling thread for each grasp
 // line and bad line, in file order (it may move the grasp out); `on_chunk(
 // const StreamSummary&)` after each chunk, for progress. The summary's
-// stream_error is set once the stream is done.
-template <class G, class Parse, class OnLine, class OnChunk>
+// stream_error is set once the stream is done. `on_parsed(outcomes, n)`, if
+// given, sees a chunk's n outcomes once they are all parsed and before any
+// is handed to on_line (blank lines included, marked): the place for work on
+// the whole chunk at once, such as classifying its grasps as one batch.
+struct NoParsedHook {
+  template <class Outcome>
+  void operator()(std::vector<Outcome>&, std::size_t) const {}
+};
+
+template <class G, class Parse, class OnLine, class OnChunk, class OnParsed = NoParsedHook>
 StreamSummary stream_lines(std::istream& in, const std::string& name, Parse parse, OnLine on_line,
-                           OnChunk on_chunk, const StreamOptions& options = {}) {
+                           OnChunk on_chunk, const StreamOptions& options = {}, OnParsed on_parsed = {}) {
   constexpr std::size_t kBlock = 64;  // lines a parallel item parses: the OpenMP overhead stays small
   const int threads = resolve_thread_count(options.threads);
   line_reader::LineChunker chunker(in);
@@ -86,6 +94,7 @@ StreamSummary stream_lines(std::istream& in, const std::string& name, Parse pars
       }
       return 0;
     });
+    on_parsed(outcomes, n);
     for (std::size_t i = 0; i < n; ++i) {
       LineOutcome<G>& o = outcomes[i];
       if (o.blank) continue;
