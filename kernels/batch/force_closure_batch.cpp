@@ -14,10 +14,9 @@ namespace fc {
 
 namespace {
 
-using batch::LaneResult;
 
 template <class Lanes, bool Static>
-FC_LANES_INLINE void lane_blocks(const GraspBatch& b, LaneResult* out) {
+FC_LANES_INLINE void lane_blocks(const GraspBatch& b, Verdict* out) {
   for (std::size_t begin = 0; begin < b.size; begin += batch::kLaneBlock)
     batch::ns_lane_block<Lanes, Static>(b, begin, std::min(batch::kLaneBlock, b.size - begin), out + begin);
 }
@@ -31,13 +30,13 @@ FC_LANES_INLINE void lane_blocks(const GraspBatch& b, LaneResult* out) {
 #define FC_LANE_CLONES
 #endif
 
-FC_LANE_CLONES void lanes_homogeneous_double(const GraspBatch& b, LaneResult* out) {
+FC_LANE_CLONES void lanes_homogeneous_double(const GraspBatch& b, Verdict* out) {
   lane_blocks<batch::HomogeneousLanes, false>(b, out);
 }
-FC_LANE_CLONES void lanes_homogeneous_static(const GraspBatch& b, LaneResult* out) {
+FC_LANE_CLONES void lanes_homogeneous_static(const GraspBatch& b, Verdict* out) {
   lane_blocks<batch::HomogeneousLanes, true>(b, out);
 }
-FC_LANE_CLONES void lanes_flagged_double(const GraspBatch& b, LaneResult* out) {
+FC_LANE_CLONES void lanes_flagged_double(const GraspBatch& b, Verdict* out) {
   lane_blocks<batch::FlaggedLanes, false>(b, out);
 }
 
@@ -60,19 +59,37 @@ ConeGrasp<NT> lane_cone_grasp(const GraspBatch& b, std::size_t i) {
   return g;
 }
 
+// The rules of docs/input.md on every lane: first one pass without branches
+// (the compiler vectorises it), then, only if it failed, the search for the
+// first lane at fault.
+bool lane_ok(const GraspBatch& b, std::size_t i, int c, const char** problem) {
+  const double v[5] = {b.x[c][i], b.y[c][i], b.nx[c][i], b.ny[c][i], b.mu[c][i]};
+  for (double d : v)
+    if (!std::isfinite(d)) return *problem = "a value that is not finite", false;
+  if (v[2] == 0 && v[3] == 0) return *problem = "zero normal", false;
+  if (!(v[4] > 0)) return *problem = "mu must be > 0", false;
+  return true;
+}
+
 void check_lanes(const GraspBatch& b) {
+  bool ok = true;
+  for (int c = 0; c < 3; ++c) {
+    const double *X = b.x[c], *Y = b.y[c], *NX = b.nx[c], *NY = b.ny[c], *MU = b.mu[c];
+    bool all = true;
+    for (std::size_t i = 0; i < b.size; ++i) {
+      // v - v is 0 exactly when v is finite.
+      const double finite = (X[i] - X[i]) + (Y[i] - Y[i]) + (NX[i] - NX[i]) + (NY[i] - NY[i]) + (MU[i] - MU[i]);
+      all &= (finite == 0.0) & ((NX[i] != 0.0) | (NY[i] != 0.0)) & (MU[i] > 0.0);
+    }
+    ok &= all;
+  }
+  if (ok) return;
+  const char* problem = nullptr;
   for (std::size_t i = 0; i < b.size; ++i)
-    for (int c = 0; c < 3; ++c) {
-      const double v[5] = {b.x[c][i], b.y[c][i], b.nx[c][i], b.ny[c][i], b.mu[c][i]};
-      const char* problem = nullptr;
-      for (double d : v)
-        if (!std::isfinite(d)) problem = "a value that is not finite";
-      if (!problem && v[2] == 0 && v[3] == 0) problem = "zero normal";
-      if (!problem && !(v[4] > 0)) problem = "mu must be > 0";
-      if (problem)
+    for (int c = 0; c < 3; ++c)
+      if (!lane_ok(b, i, c, &problem))
         throw std::invalid_argument("lane " + std::to_string(i) + ", contact " + std::to_string(c + 1) + ": " +
                                     problem);
-    }
 }
 
 // The lanes of b into out; originals[i], if given, is lane i's exact grasp
@@ -109,26 +126,49 @@ void run_lanes(const GraspBatch& b, const Grasp* const* originals, Verdict* out,
     }
     return;
   }
+  if (paper && kind == Kind::Filtered) {
+    // The filtered policy of a kernel with divisions starts with the bounded
+    // stage on the double input (kernels/evaluate.hpp): tried here on the
+    // lane's doubles, which from_rational<BoundedDouble> gives exactly; the
+    // lanes it cannot decide take the whole one-grasp path, which tries that
+    // stage again and counts what then decides.
+    for (std::size_t i = 0; i < b.size; ++i) {
+      try {
+        out[i] = verdict(NsKernel{}(lane_cone_grasp<BoundedDouble>(b, i)));
+        ++own.filter.evaluations;
+        own.filter.count(FilterStage::Bounded);
+        count(out[i]);
+      } catch (const Uncertain&) {
+        out[i] = one.classify(grasp_of(i));
+      }
+    }
+    return;
+  }
   const bool lanes = (hom && (kind == Kind::Double || kind == Kind::Filtered)) || (paper && kind == Kind::Double);
   if (!lanes) {
     for (std::size_t i = 0; i < b.size; ++i) out[i] = one.classify(grasp_of(i));
     return;
   }
 
-  std::vector<LaneResult> result(b.size);
-  if (paper) lanes_flagged_double(b, result.data());
-  else if (kind == Kind::Double) lanes_homogeneous_double(b, result.data());
-  else lanes_homogeneous_static(b, result.data());
+  if (paper) lanes_flagged_double(b, out);
+  else if (kind == Kind::Double) lanes_homogeneous_double(b, out);
+  else lanes_homogeneous_static(b, out);
 
+  std::uint64_t decided = 0, force_closure = 0;
   for (std::size_t i = 0; i < b.size; ++i) {
-    if (result[i] != LaneResult::Fallback) {
-      out[i] = verdict(result[i] == LaneResult::ForceClosure);
-      count(out[i]);
-      if (kind == Kind::Filtered) {
-        ++own.filter.evaluations;
-        own.filter.count(FilterStage::Static);
-      }
-    } else if (kind == Kind::Double) {
+    decided += out[i] != batch::kFallback;
+    force_closure += out[i] == Verdict::ForceClosure;
+  }
+  own.grasps += decided;
+  own.force_closure += force_closure;
+  if (kind == Kind::Filtered) {
+    own.filter.evaluations += decided;
+    own.filter.decided[static_cast<int>(FilterStage::Static)] += decided;
+  }
+  if (decided == b.size) return;
+  for (std::size_t i = 0; i < b.size; ++i) {
+    if (out[i] != batch::kFallback) continue;
+    if (kind == Kind::Double) {
       // The one-grasp double build, on the lane's own doubles.
       const ConeGrasp<double> g = lane_cone_grasp<double>(b, i);
       out[i] = verdict(paper ? NsKernel{}(g) : NsHomogeneousKernel{}(g));

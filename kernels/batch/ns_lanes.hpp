@@ -17,7 +17,7 @@
 // the one-grasp build on the lane's doubles computes (the layers build with
 // -ffp-contract=off, so no clone fuses a product into an FMA): the values,
 // and so the verdicts, are bit for bit the one-grasp ones. A lane leaves the
-// batch (LaneResult::Fallback) wherever the one-grasp build would leave the
+// batch (kFallback) wherever the one-grasp build would leave the
 // generic path or the static filter would throw: a sign the batch takes is
 // zero, or within the static bound. The caller runs those lanes one grasp at
 // a time, which then decides them as the one-grasp path always does.
@@ -29,6 +29,7 @@
 #include <cstdint>
 
 #include "kernels/batch/grasp_batch.hpp"
+#include "kernels/evaluate.hpp"
 #include "kernels/ns/four_point_hull.hpp"
 #include "kernels/static_filter_grasp.hpp"
 #include "predicates/static_filter_double.hpp"
@@ -41,7 +42,9 @@
 
 namespace fc::batch {
 
-enum class LaneResult : std::uint8_t { NotForceClosure = 0, ForceClosure = 1, Fallback = 2 };
+// A lane's result is its verdict, or kFallback: the double and filtered
+// policies never answer Undecided, so it can mark the lanes handed on.
+constexpr Verdict kFallback = Verdict::Undecided;
 
 // Lanes per block: the block's work arrays stay in the first-level cache.
 constexpr std::size_t kLaneBlock = 64;
@@ -102,7 +105,7 @@ FC_LANES_INLINE int lane_sign(double v, double bound) { return (v > bound) - (v 
 // size as kernels/static_filter_grasp.hpp does, and signs within its bounds
 // leave the batch.
 template <class Lanes, bool Static>
-FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::size_t n, LaneResult* out) {
+FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::size_t n, Verdict* out) {
   constexpr std::size_t B = kLaneBlock;
   const double torque_bound = Static ? StaticFilterDouble::kTorque : 0.0;
   const double orient_bound = Static ? StaticFilterDouble::kOrient : 0.0;
@@ -158,11 +161,11 @@ FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::
 
   // B: steps 2-4 per lane; the lanes that reach step 5 are compacted.
   alignas(64) double hx[4][B], hy[4][B], hw[4][B], sx[2][B], sy[2][B], sw[2][B];
-  std::uint8_t lane_of[B];
+  std::uint16_t lane_of[B];
   std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (Static && !usable[i]) {
-      out[i] = LaneResult::Fallback;
+      out[i] = kFallback;
       continue;
     }
     int s[4], positive = 0, zero = 0;
@@ -172,11 +175,11 @@ FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::
       zero += s[k] == 0;
     }
     if (zero) {
-      out[i] = LaneResult::Fallback;  // a zero torque: a point at infinity the generic path does not take
+      out[i] = kFallback;  // a zero torque: a point at infinity the generic path does not take
       continue;
     }
     if (positive == 0 || positive == 4) {
-      out[i] = LaneResult::NotForceClosure;  // NS step 2: one-sided
+      out[i] = Verdict::NotForceClosure;  // NS step 2: one-sided
       continue;
     }
     const double fx[4] = {e[1][0][i], e[1][2][i], e[2][0][i], e[2][2][i]};
@@ -212,7 +215,7 @@ FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::
         if ((s[k] < 0) == hull_is_negative) to_hull(x, y, w); else to_segment(x, y, w);
       }
     }
-    lane_of[m++] = static_cast<std::uint8_t>(i);
+    lane_of[m++] = static_cast<std::uint16_t>(i);
   }
 
   // C: four_point_hull's t^p_1, t^p_2, t^q_1, t^q_2, and each hull point's
@@ -234,7 +237,8 @@ FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::
   // (v[0..k), then v[0], v[1] again: four edges, the fourth a repeat when
   // k = 3), compacted.
   alignas(64) double vx[5][B], vy[5][B], vw[5][B], qx[2][B], qy[2][B], qw[2][B];
-  std::uint8_t lane2[B], count2[B];
+  std::uint16_t lane2[B];
+  std::uint8_t count2[B];
   std::int8_t vside[4][B];
   std::size_t m2 = 0;
   for (std::size_t j = 0; j < m; ++j) {
@@ -246,7 +250,7 @@ FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::
       zero |= tv[k] == 0;
     }
     if (zero) {
-      out[i] = LaneResult::Fallback;  // a collinear triple: the degenerate hull
+      out[i] = kFallback;  // a collinear triple: the degenerate hull
       continue;
     }
     const DualHull h = detail::generic_four_point_hull(0, 1, 2, 3, tv[0], tv[1], tv[2], tv[3]);
@@ -260,11 +264,11 @@ FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::
       vside[v][m2] = static_cast<std::int8_t>(sv);
     }
     if (zero) {
-      out[i] = LaneResult::Fallback;  // a vertex on the segment's line
+      out[i] = kFallback;  // a vertex on the segment's line
       continue;
     }
     if (left == 0 || right == 0) {
-      out[i] = LaneResult::NotForceClosure;  // the line of s misses the hull
+      out[i] = Verdict::NotForceClosure;  // the line of s misses the hull
       continue;
     }
     for (int v = 0; v < 5; ++v) {
@@ -279,7 +283,7 @@ FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::
       qw[q][m2] = sw[q][j];
     }
     count2[m2] = static_cast<std::uint8_t>(k);
-    lane2[m2++] = static_cast<std::uint8_t>(i);
+    lane2[m2++] = static_cast<std::uint16_t>(i);
   }
 
   // E: per edge, the interior point's side (case 1) and the segment ends'.
@@ -299,32 +303,32 @@ FC_LANES_INLINE void ns_lane_block(const GraspBatch& b, std::size_t begin, std::
   for (std::size_t j = 0; j < m2; ++j) {
     const std::size_t i = lane2[j];
     const int k = count2[j];
-    LaneResult r = LaneResult::NotForceClosure;
+    Verdict r = Verdict::NotForceClosure;
     bool decided = false;
     bool inside = true;  // case 1
     for (int v = 0; v < k && inside; ++v) {
       const int o = lane_sign(inner[v][j], orient_bound);
       if (o == 0) {
-        r = LaneResult::Fallback;
+        r = kFallback;
         decided = true;
         break;
       }
       inside = o > 0;
     }
     if (!decided && inside) {
-      r = LaneResult::ForceClosure;
+      r = Verdict::ForceClosure;
       decided = true;
     }
     for (int v = 0; v < k && !decided; ++v) {
       const int o1 = lane_sign(end1[v][j], orient_bound), o2 = lane_sign(end2[v][j], orient_bound);
       if (o1 == 0 || o2 == 0) {
-        r = LaneResult::Fallback;
+        r = kFallback;
         break;
       }
       if (o1 * o2 >= 0) continue;
       // Case 2 (no side is zero here, so case 3 never applies).
       if (vside[v][j] * vside[(v + 1) % k][j] < 0) {
-        r = LaneResult::ForceClosure;
+        r = Verdict::ForceClosure;
         break;
       }
     }
