@@ -208,17 +208,20 @@ check "bench json parses strictly" python3 -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["grasps"] == 60 and d["seed"] == 2, d
-keys = ["kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure", "fallbacks"]
+keys = ["kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure", "fallbacks",
+        "family", "mode"]
 assert d["rows"] and all(list(r) == keys for r in d["rows"]), d["rows"]
+assert {r["mode"] for r in d["rows"]} == {"one-grasp", "batch"}
 assert d["rows"][0]["kernel"] == "ns" and d["rows"][0]["precision"] == "double"
 ' "$tmp/bench.json"
 check "bench csv and json have the same rows" python3 -c '
 import csv, json, sys
 rows = list(csv.reader(open(sys.argv[1], newline="")))
 d = json.load(open(sys.argv[2]))
-assert rows[0] == ["kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure", "fallbacks"]
-assert [(r[0], r[1], int(r[2]), int(r[5])) for r in rows[1:]] == \
-       [(r["kernel"], r["precision"], r["grasps"], r["force_closure"]) for r in d["rows"]]
+assert rows[0] == ["kernel", "precision", "grasps", "ns_per_test", "ratio_to_ns_double", "force_closure", "fallbacks",
+                   "family", "mode"]
+assert [(r[0], r[1], int(r[2]), int(r[5]), r[7], r[8]) for r in rows[1:]] == \
+       [(r["kernel"], r["precision"], r["grasps"], r["force_closure"], r["family"], r["mode"]) for r in d["rows"]]
 ' "$tmp/bench.csv" "$tmp/bench.json"
 "$bin" kernels >"$tmp/kernels.txt"
 "$bin" kernels --csv >"$tmp/kernels.csv"
