@@ -59,7 +59,7 @@ inline bool rescale_to_unit_size(ConeGrasp<SemiStaticDouble>& g) {
 }
 
 // The three-contact planar grasp kind of PolicyEvaluation.
-struct PlanarGrasps {
+struct PlanarGrasps : WithoutOptionalStages {
   using Input = Grasp;
   template <class NT>
   static ConeGrasp<NT> rounded(const Grasp& g) {
@@ -98,13 +98,6 @@ struct PlanarGrasps {
   template <class Kernel>
   static std::optional<bool> exact_after_static(const Kernel& kernel, const Grasp& g) {
     if constexpr (is_exact_on_integers<Kernel>::value) return small_integer_force_closure(kernel, g, 127);
-    return std::nullopt;
-  }
-
-  template <class Kernel>
-  static constexpr bool certified_stage_for = false;
-  template <class Kernel, class Fast, class Exact>
-  static std::optional<bool> certified_stage(const Kernel&, const Fast&, const Exact&) {
     return std::nullopt;
   }
 

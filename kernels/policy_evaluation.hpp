@@ -16,7 +16,8 @@
 //   in_semi_static_range(r), rescale_to_unit_size(r)
 //                               on the SemiStaticDouble rounding;
 //   static_stage_for<Kernel>, static_stage(kernel, fast)
-//                               the static stage (Kinds without one: false);
+//                               the static stage (Kinds without one inherit
+//                               WithoutOptionalStages: false, no stage);
 //   exact_after_static(kernel, g)
 //                               with a static stage: a cheap exact route
 //                               tried when it fails (or nothing), since what
@@ -25,7 +26,7 @@
 //   certified_stage_for<Kernel>, certified_stage(kernel, semi_static, g)
 //                               after an uncertain semi-static run: the same
 //                               numbers, each uncertain predicate decided
-//                               alone exactly (Kinds without one: false);
+//                               alone exactly (Kinds without one: as above);
 //   bounded_after_uncertain     whether BoundedDouble still runs after the
 //                               semi-static stage was uncertain (not only
 //                               when it could not be used);
@@ -52,6 +53,17 @@
 #include "predicates/precision.hpp"
 
 namespace fc {
+
+// The base of a Kind without a static or a certified stage; a Kind that has
+// one declares its own `..._for` (and the stage) over these. The stages are
+// called only behind `if constexpr` on `..._for`, so a Kind without them
+// needs no stub.
+struct WithoutOptionalStages {
+  template <class Kernel>
+  static constexpr bool static_stage_for = false;
+  template <class Kernel>
+  static constexpr bool certified_stage_for = false;
+};
 
 template <class Kind, class Policy>
 struct PolicyEvaluation {

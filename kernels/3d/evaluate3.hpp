@@ -135,7 +135,7 @@ inline bool rescale_to_unit_size(Grasp3View<SemiStaticDouble>& g) {
 // into it go through BoundedDouble throughout; a sign the semi-static stage
 // leaves uncertain reruns the exact build (BoundedDouble would rarely do
 // better on the same near-degenerate reduction).
-struct Grasps3 {
+struct Grasps3 : WithoutOptionalStages {
   using Input = Grasp3;
   template <class NT>
   static Grasp3View<NT> rounded(const Grasp3& g) {
@@ -150,20 +150,6 @@ struct Grasps3 {
 
   static bool in_semi_static_range(const Grasp3View<SemiStaticDouble>& g) { return semi_static_range_ok(g); }
   static bool rescale_to_unit_size(Grasp3View<SemiStaticDouble>& g) { return fc::rescale_to_unit_size(g); }
-
-  template <class Kernel>
-  static constexpr bool static_stage_for = false;
-  template <class Kernel, class Fast>
-  static std::optional<bool> static_stage(const Kernel&, const Fast&) {
-    return std::nullopt;
-  }
-
-  template <class Kernel>
-  static constexpr bool certified_stage_for = false;
-  template <class Kernel, class Fast, class Exact>
-  static std::optional<bool> certified_stage(const Kernel&, const Fast&, const Exact&) {
-    return std::nullopt;
-  }
 
   template <class Kernel>
   static bool exact(const Kernel& kernel, const Grasp3& g, FilterStats* stats) {

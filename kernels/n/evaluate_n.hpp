@@ -57,7 +57,7 @@ inline bool rescale_to_unit_size(NConeGrasp<SemiStaticDouble>& g) {
 }
 
 // The N-contact grasp kind of PolicyEvaluation.
-struct NGrasps {
+struct NGrasps : WithoutOptionalStages {
   using Input = NGrasp;
   template <class NT>
   static NConeGrasp<NT> rounded(const NGrasp& g) {
@@ -76,13 +76,6 @@ struct NGrasps {
 
   static bool in_semi_static_range(const NConeGrasp<SemiStaticDouble>& g) { return semi_static_range_ok(g); }
   static bool rescale_to_unit_size(NConeGrasp<SemiStaticDouble>& g) { return fc::rescale_to_unit_size(g); }
-
-  template <class Kernel>
-  static constexpr bool static_stage_for = false;
-  template <class Kernel, class Fast>
-  static std::optional<bool> static_stage(const Kernel&, const Fast&) {
-    return std::nullopt;
-  }
 
   // After an uncertain semi-static run, the same run with each uncertain
   // predicate decided alone exactly (kernels/n/certified_n.hpp).
