@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "support/parallel.hpp"
+
 #ifdef FC_MPI
 #include <mpi.h>
 #endif
@@ -40,6 +42,14 @@ World world() {
     std::atexit(finish);
     MPI_Comm_rank(MPI_COMM_WORLD, &out.rank);
     MPI_Comm_size(MPI_COMM_WORLD, &out.size);
+    // The ranks of this node share its cores: --threads 0 (every core) is
+    // each rank's share of them.
+    MPI_Comm node;
+    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, out.rank, MPI_INFO_NULL, &node);
+    int on_node = 1;
+    MPI_Comm_size(node, &on_node);
+    MPI_Comm_free(&node);
+    set_processes_sharing_cores(on_node);
     return out;
   }();
   return w;

@@ -28,11 +28,27 @@
 
 namespace fc {
 
-// 0 (or less) means all hardware threads; never less than 1.
+namespace detail {
+inline std::atomic<int>& processes_sharing_cores() {
+  static std::atomic<int> n{1};
+  return n;
+}
+}  // namespace detail
+
+// How many processes share this machine's cores (the MPI ranks started on
+// one node): "all hardware threads" is then each one's share, so P ranks of
+// a node do not each start a thread per core and oversubscribe it P times.
+inline void set_processes_sharing_cores(int processes) {
+  detail::processes_sharing_cores().store(std::max(1, processes));
+}
+
+// 0 (or less) means all hardware threads (this process's share of them);
+// never less than 1.
 inline int resolve_thread_count(int requested) {
   if (requested > 0) return requested;
   const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
+  const int all = hw == 0 ? 1 : static_cast<int>(hw);
+  return std::max(1, all / detail::processes_sharing_cores().load());
 }
 
 template <class Body, class Tick>

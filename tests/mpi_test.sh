@@ -95,4 +95,22 @@ done
 check "the 3D study's table5.csv has a row a method and object" test "$(untimed "$tmp/t1/table5.csv" | wc -l)" -ge 12
 check "two ranks: the same files written" diff <(cd "$tmp/t1" && ls) <(cd "$tmp/t2" && ls)
 check "rank 0 alone prints the 3D tables" test "$(grep -c '^## ' "$tmp/t2.out")" -eq "$(grep -c '^## ' "$tmp/t1.out")"
+# An N-contact campaign (--dim n): two ranks, the same files as one process.
+ncampaign=(fuzz --dim n --kernel ns-n --precision double --family all --n 40 --contacts 3,12 --seed 5 --threads 1)
+"$bin" "${ncampaign[@]}" -o "$tmp/n1" >/dev/null 2>&1
+check "one-process N-contact campaign runs" test $? -eq 0
+"${mpirun[@]}" "$bin" "${ncampaign[@]}" -o "$tmp/n2" >/dev/null 2>&1
+check "two-rank N-contact campaign runs" test $? -eq 0
+check "two ranks, N contacts: the same files and content" diff <(normalized "$tmp/n1") <(normalized "$tmp/n2")
+check "the N-contact findings are not empty" test -s "$tmp/n1/disagreements.grasps"
+
+# Without --threads each rank takes its share of the node's cores, not all.
+cores=$(nproc)
+share=$((cores / 2 > 0 ? cores / 2 : 1))
+"${mpirun[@]}" "$bin" reproduce3d --quick --triples 40 --slow-subsample 40 --qhull-subsample 40 --objects knot \
+  --no-figures --no-cache --out "$tmp/t3" >/dev/null 2>&1
+check "two ranks without --threads run" test $? -eq 0
+check "each rank's threads are its share of the node's $cores cores ($share)" \
+  python3 -c 'import json, sys; sys.exit(json.load(open(sys.argv[1]))["study"]["threads"] != int(sys.argv[2]))' \
+  "$tmp/t3/study3d.json" "$share"
 finish "mpi"

@@ -1,10 +1,11 @@
 // support/parallel.hpp: the sum is exact whatever the thread count, 0 means
 // every hardware thread (not one), and an exception in the body reaches the
-// caller.
+// caller; processes sharing the cores (MPI ranks of a node) split "every".
 #include <catch2/catch.hpp>
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
 #include <thread>
@@ -40,4 +41,19 @@ TEST_CASE("parallel_sum: the body's exception reaches the caller", "[parallel]")
                                      return 1;
                                    }),
                   std::runtime_error);
+}
+
+TEST_CASE("resolve_thread_count: processes sharing the cores each take their share", "[parallel]") {
+  const unsigned hw = std::thread::hardware_concurrency();
+  const int all = hw == 0 ? 1 : static_cast<int>(hw);
+  CHECK(fc::resolve_thread_count(0) == all);
+  CHECK(fc::resolve_thread_count(5) == 5);
+  fc::set_processes_sharing_cores(2);
+  CHECK(fc::resolve_thread_count(0) == std::max(1, all / 2));
+  CHECK(fc::resolve_thread_count(3) == 3);  // an explicit count is kept
+  fc::set_processes_sharing_cores(4 * all);  // more ranks than cores: one thread each
+  CHECK(fc::resolve_thread_count(0) == 1);
+  fc::set_processes_sharing_cores(0);  // nonsense counts as one process
+  CHECK(fc::resolve_thread_count(0) == all);
+  fc::set_processes_sharing_cores(1);
 }
