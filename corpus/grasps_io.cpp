@@ -1,5 +1,8 @@
 #include "corpus/grasps_io.hpp"
 
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <istream>
 #include <new>
 #include <ostream>
@@ -162,7 +165,74 @@ std::string join(const std::vector<std::string>& parts, const char* sep) {
   return out;
 }
 
+// format_rational of a finite double's exact value, without GMP for all but
+// integers beyond 2^63. Its cases: 0; an integer in decimal; any other
+// double (a dyadic rational) as the normalized hexfloat "[-]0x1.HHHp-E"
+// with trailing zero digits dropped, the shortest form of hexfloat_text
+// (corpus/rational_text.cpp). A double's text is far below the reader's
+// caps, so format_rational never takes its long-number alternatives here.
+void append_double(std::string& out, double d) {
+  if (d == 0) {
+    out += '0';  // -0.0 too: its exact value is 0
+    return;
+  }
+  char buf[32];
+  if (d == std::floor(d)) {
+    if (std::fabs(d) < 0x1p63) {
+      const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(d));
+      out.append(buf, r.ptr);
+    } else {
+      mpz_class z;
+      mpz_set_d(z.get_mpz_t(), d);  // exact: d is an integer
+      out += z.get_str(10);
+    }
+    return;
+  }
+  int e2 = 0;
+  const double f = std::frexp(std::fabs(d), &e2);  // |d| = f 2^e2, f in [1/2, 1), also for subnormals
+  std::uint64_t m = static_cast<std::uint64_t>(std::ldexp(f, 53));  // exact: f has at most 53 bits
+  long long e = static_cast<long long>(e2) - 53;                    // |d| = m 2^e
+  const int zeros = __builtin_ctzll(m);
+  m >>= zeros;  // m odd
+  e += zeros;
+  const int bits = 64 - __builtin_clzll(m);
+  const long long exponent = (bits - 1) + e;
+  std::uint64_t fraction = m & ~(std::uint64_t{1} << (bits - 1));
+  const int fraction_bits = bits - 1, pad = (4 - fraction_bits % 4) % 4;
+  fraction <<= pad;
+  int digits = (fraction_bits + pad) / 4;
+  out += d < 0 ? "-0x1" : "0x1";
+  if (digits > 0) {
+    while (digits > 0 && (fraction & 0xf) == 0) fraction >>= 4, --digits;  // trailing zeros
+    if (digits > 0) {
+      out += '.';
+      static const char hex[] = "0123456789abcdef";
+      for (int k = digits - 1; k >= 0; --k) out += hex[(fraction >> (4 * k)) & 0xf];
+    }
+  }
+  out += exponent < 0 ? "p-" : "p+";
+  const auto r = std::to_chars(buf, buf + sizeof buf, exponent < 0 ? -exponent : exponent);
+  out.append(buf, r.ptr);
+}
+
 }  // namespace
+
+void append_grasp_line(std::string& out, const DoubleContacts& k, const std::optional<bool>& expected) {
+  // The layout of write_grasp_line: plain when the three mu are equal (as
+  // rationals, so as doubles), else `mus`; groups separated by two spaces.
+  const bool shared_mu = k[0][4] == k[1][4] && k[0][4] == k[2][4];
+  if (!shared_mu) out += "mus  ";
+  for (int c = 0; c < 3; ++c) {
+    if (c) out += "  ";
+    for (int j = 0; j < (shared_mu ? 4 : 5); ++j) {
+      if (j) out += ' ';
+      append_double(out, k[c][j]);
+    }
+  }
+  if (shared_mu) out += "  ", append_double(out, k[0][4]);
+  if (expected) out += *expected ? "  1" : "  0";
+  out += '\n';
+}
 
 std::optional<Grasp> parse_grasp_line(std::string_view line, std::string* why, bool* is_blank) {
   try {

@@ -22,6 +22,7 @@
 // a single token is capped (kMaxRationalTokenLength).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <iosfwd>
 #include <optional>
@@ -89,6 +90,16 @@ bool parse_grasp_file_line(std::string_view line, std::size_t column_base, Grasp
 // a cone-form contact with the same cone. The grasp is written as it is, even
 // if it is one the reader rejects (mu <= 0, say).
 void write_grasp_line(std::ostream& out, const Grasp& g);
+
+// The contacts of a three-contact grasp in normal form as doubles, each
+// meaning its exact binary value: contact-major x, y, nx, ny, mu.
+using DoubleContacts = std::array<std::array<double, 5>, 3>;
+
+// Appends to `out` the very line write_grasp_line writes for the exact grasp
+// of these doubles (byte for byte), without making a rational: the writer of
+// float64 arrays (the Python module's write_grasps), where the GMP route
+// costs most of the time. The doubles must be finite.
+void append_grasp_line(std::string& out, const DoubleContacts& contacts, const std::optional<bool>& expected);
 
 // Writes `header_comment` (each of its lines prefixed by "# ", if not empty)
 // and then one line per grasp.

@@ -1,7 +1,7 @@
 # The Python module `fcstudy` (a front end over the library, like cli/),
 # built for Debian's own python3 with Debian's pybind11; the tests are pytest
 # files run by CTest.
-pybind11_add_module(fcstudy_python MODULE fcstudy_module.cpp number_array.cpp grasp_arrays.cpp fast_path.cpp
+pybind11_add_module(fcstudy_python MODULE fcstudy_module.cpp number_array.cpp grasp_arrays.cpp batch_path.cpp
                     grasp_files.cpp)
 set_target_properties(fcstudy_python PROPERTIES OUTPUT_NAME fcstudy
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -2,7 +2,7 @@
 // corpus files, and the kernel catalogue, as thin bindings over the library
 // (the command line's Classifier and Classifier3 do the work; N-contact
 // grasps the N-contact catalogue's runners; float64 three-contact grasps the
-// fast path of fast_path.hpp). Large batches
+// C++ batch API, batch_path.hpp). Large batches
 // run with the GIL released on every core (support/parallel.hpp), one
 // classifier a thread.
 #include <pybind11/numpy.h>
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "fast_path.hpp"
+#include "batch_path.hpp"
 #include "grasp_arrays.hpp"
 #include "grasp_files.hpp"
 #include "kernels/3d/registry3.hpp"
@@ -69,19 +69,19 @@ py::array_t<std::int8_t> classify_all(std::size_t m, int threads, Make make, Gra
   return out;
 }
 
-// An N-contact kernel bound to a precision, as classify_all wants it.
+// An N-contact kernel bound to a precision, as classify_all wants it: the
+// "grasp" is its index, converted into a grasp the classifier keeps, so that
+// its numbers' memory serves grasp after grasp (float64 arrays: mpq_set_d
+// with no allocation; NGrasp holds rationals, corpus/n/n_grasp.hpp).
 struct NClassifier {
   NRunner run;
-  ClassifyStats stats;
-  Verdict classify(const NGrasp& g) { return run(g, stats); }
-};
-
-// The float64 fast path (fast_path.hpp), as classify_all wants it: the
-// "grasp" is its index.
-struct FastClassifier {
-  const FastRunner* run;
   const GraspArrays* arrays;
-  Verdict classify(std::size_t i) const { return (*run)(*arrays, i); }
+  NGrasp scratch;
+  ClassifyStats stats;
+  Verdict classify(std::size_t i) {
+    arrays->many(i, scratch);
+    return run(scratch, stats);
+  }
 };
 
 // Which path an array takes (the docstring's rule): the three-contact one
@@ -105,8 +105,8 @@ py::array_t<std::int8_t> force_closure_n(py::handle points, py::handle normals, 
   (void)bind_n_kernel(kernel, p);  // a precision the kernel refuses, before the arrays are converted
   const GraspArrays arrays(points, normals, mu, 2, true);
   return classify_all(
-      arrays.size(), threads, [&] { return NClassifier{bind_n_kernel(kernel, p), {}}; },
-      [&](std::size_t i) { return arrays.many(i); });
+      arrays.size(), threads, [&] { return NClassifier{bind_n_kernel(kernel, p), &arrays, {}, {}}; },
+      [](std::size_t i) { return i; });
 }
 
 py::array_t<std::int8_t> force_closure(py::handle points, py::handle normals, py::handle mu,
@@ -122,10 +122,14 @@ py::array_t<std::int8_t> force_closure(py::handle points, py::handle normals, py
   if (takes_n_contact_path(points, kernel)) return force_closure_n(points, normals, mu, kernel, p, threads);
   (void)Classifier(kernel, p, options);  // a bad kernel or precision before the arrays are converted
   const GraspArrays arrays(points, normals, mu, 2);
-  if (arrays.all_double()) {
-    if (const FastRunner fast = fast_runner(kernel, p, options))
-      return classify_all(
-          arrays.size(), threads, [&] { return FastClassifier{&fast, &arrays}; }, [](std::size_t i) { return i; });
+  if (arrays.all_double() && batch_takes(kernel, options)) {
+    py::array_t<std::int8_t> out(static_cast<py::ssize_t>(arrays.size()));
+    std::int8_t* verdicts = out.mutable_data();
+    {
+      py::gil_scoped_release release;
+      batch_verdicts(arrays, kernel, p, arrays.size() < kParallelFrom ? 1 : threads, verdicts);
+    }
+    return out;
   }
   return classify_all(
       arrays.size(), threads, [&] { return Classifier(kernel, p, options); },
@@ -143,6 +147,21 @@ py::array_t<std::int8_t> force_closure3d(py::handle points, py::handle normals, 
   return classify_all(
       arrays.size(), threads, [&] { return Classifier3(kernel, p, options); },
       [&](std::size_t i) { return arrays.spatial(i); });
+}
+
+// The benchmark's C++ reference (batch_path.hpp): the batch call alone.
+py::tuple batch_seconds(py::handle points, py::handle normals, py::handle mu, const std::string& kernel,
+                        const std::string& precision, int passes) {
+  const PrecisionChoice p = precision_of(precision);
+  (void)Classifier(kernel, p);
+  const GraspArrays arrays(points, normals, mu, 2);
+  if (!arrays.all_double()) throw py::type_error("_batch_seconds takes float64 arrays");
+  std::pair<double, std::uint64_t> r;
+  {
+    py::gil_scoped_release release;
+    r = time_batch_call(arrays, kernel, p, passes);
+  }
+  return py::make_tuple(r.first, r.second);
 }
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -195,8 +214,8 @@ PYBIND11_MODULE(fcstudy, m) {
         "or an N-contact-only kernel (ns-n, lp, ...; contacts 'N' in kernels()) on any N, is\n"
         "the N-contact test (N from 1 to 100000), where mu may be 0 (a frictionless contact);\n"
         "a three-contact-only kernel on N != 3 raises ValueError.\n\n"
-        "float64 inputs mean their exact binary values (and, in double, interval and filtered,\n"
-        "go to the kernel without exact rationals); object arrays of Fraction, int or str mean\n"
+        "float64 inputs mean their exact binary values (three contacts: the C++ batch API,\n"
+        "without exact rationals but where a precision needs them); object arrays of Fraction, int or str mean\n"
         "exact rationals. NaN, infinities, bad shapes, zero normals, mu < 0 and, in the\n"
         "three-contact test, mu = 0 raise ValueError.");
   m.def("force_closure3d", &force_closure3d, "points"_a, "normals"_a, "mu"_a, "kernel"_a = "ns",
@@ -218,6 +237,11 @@ PYBIND11_MODULE(fcstudy, m) {
         "in .grasps3 and (M, 3, 3) arrays, a .grasps3 file; every number written exactly.\n"
         "Planar arrays of N != 3 contacts (or any N with n_lines=True) are written as `n` lines\n"
         "(mu >= 0); N = 3 otherwise as three-contact lines (mu > 0).");
+  m.def("_batch_seconds", &batch_seconds, "points"_a, "normals"_a, "mu"_a, "kernel"_a = "ns",
+        "precision"_a = "filtered", "passes"_a = 1,
+        "For benchmarks: (seconds, force closures) of the one C++ batch call fc::force_closure\n"
+        "(one thread) on float64 three-contact arrays, laid out as a batch beforehand (not timed);\n"
+        "the best of `passes` runs.");
   m.def("kernels", &kernels,
         "The force-closure kernels as `fcstudy kernels` lists them: one dict a kernel with\n"
         "name, dim (2 or 3), command, summary, source, precisions and limits.");

@@ -97,6 +97,20 @@ NGrasp GraspArrays::many(std::size_t i) const {
   return g;
 }
 
+void GraspArrays::many(std::size_t i, NGrasp& out) const {
+  out.expected.reset();
+  out.contacts.resize(n_);
+  for (std::size_t c = 0; c < n_; ++c) {
+    Contact& k = out.contacts[c];
+    k.form = Contact::Form::Normal;
+    points_.assign_at(flat(i, c, 0), k.x);
+    points_.assign_at(flat(i, c, 1), k.y);
+    normals_.assign_at(flat(i, c, 0), k.nx);
+    normals_.assign_at(flat(i, c, 1), k.ny);
+    mu_.assign_at(mu_index(i, c), k.mu);
+  }
+}
+
 Grasp3 GraspArrays::spatial(std::size_t i) const {
   Grasp3 g;
   for (std::size_t c = 0; c < 3; ++c)

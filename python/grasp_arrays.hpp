@@ -39,6 +39,9 @@ class GraspArrays {
   Grasp planar(std::size_t i) const;
   Grasp3 spatial(std::size_t i) const;
   NGrasp many(std::size_t i) const;
+  // Grasp i into `out`, reusing its numbers' memory: a loop that keeps one
+  // NGrasp a thread converts float64 arrays with no allocation per number.
+  void many(std::size_t i, NGrasp& out) const;
 
   // Whether every number is a float64 (then the double accessors below give
   // the exact input, with no rational made).

@@ -181,27 +181,45 @@ void write_grasp_file(const std::string& path, py::handle points, py::handle nor
       if (v >= 0) verdicts[i] = v == 1;
     }
   }
-  std::ostringstream text;
+  std::string text;
   if (spatial) {
+    std::ostringstream out;
     std::vector<Grasp3> gs;
     for (std::size_t i = 0; i < arrays.size(); ++i) gs.push_back(arrays.spatial(i)), gs.back().expected = verdicts[i];
-    write_grasps3(text, gs);  // throws std::invalid_argument (ValueError) for mus a line cannot state
+    write_grasps3(out, gs);  // throws std::invalid_argument (ValueError) for mus a line cannot state
+    text = out.str();
+  } else if (!many && arrays.all_double()) {
+    // float64 three-contact arrays: the lines straight from the doubles
+    // (append_grasp_line, the same text as the exact route below).
+    text.reserve(arrays.size() * 280);
+    DoubleContacts k;
+    for (std::size_t i = 0; i < arrays.size(); ++i) {
+      for (std::size_t c = 0; c < 3; ++c)
+        k[c] = {arrays.point(i, c, 0), arrays.point(i, c, 1), arrays.normal(i, c, 0), arrays.normal(i, c, 1),
+                arrays.mu(i, c)};
+      append_grasp_line(text, k, verdicts[i]);
+    }
   } else {
-    std::vector<Grasp> gs;
+    // Line by line: a vector of every exact grasp would cost about 1 KB a
+    // grasp (a GB at 10^6 grasps), most of the old writer's time.
+    std::ostringstream out;
+    Grasp g;
     for (std::size_t i = 0; i < arrays.size(); ++i) {
       if (many) {
-        NGrasp n = arrays.many(i);
-        n.expected = verdicts[i];
-        gs.emplace_back().many = std::make_shared<const NGrasp>(std::move(n));
+        auto n = std::make_shared<NGrasp>();
+        arrays.many(i, *n);
+        n->expected = verdicts[i];
+        g.many = std::move(n);
       } else {
-        gs.push_back(arrays.planar(i));
+        g = arrays.planar(i);
       }
-      gs.back().expected = verdicts[i];
+      g.expected = verdicts[i];
+      write_grasp_line(out, g);
     }
-    write_grasps(text, gs);
+    text = out.str();
   }
   try {
-    write_file_atomically(path, text.str());
+    write_file_atomically(path, text);
   } catch (const std::runtime_error& e) {
     PyErr_SetString(PyExc_OSError, e.what());  // the file system's fault, not the grasps'
     throw py::error_already_set();

@@ -116,6 +116,11 @@ mpq_class NumberArray::at(std::size_t flat) const {
   return exact_[flat];
 }
 
+void NumberArray::assign_at(std::size_t flat, mpq_class& out) const {
+  if (doubles_) mpq_set_d(out.get_mpq_t(), doubles_[flat]);
+  else out = exact_[flat];
+}
+
 int NumberArray::sign_at(std::size_t flat) const {
   if (doubles_) return (doubles_[flat] > 0) - (doubles_[flat] < 0);
   return sgn(exact_[flat]);

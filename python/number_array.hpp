@@ -31,6 +31,9 @@ class NumberArray {
   bool is_double() const { return doubles_ != nullptr; }
   // Element `flat` (C order), exactly. Thread-safe; needs no GIL.
   mpq_class at(std::size_t flat) const;
+  // The same into `out`, reusing its memory (a float64 element: mpq_set_d,
+  // exact, and no allocation once out has held a number of that size).
+  void assign_at(std::size_t flat, mpq_class& out) const;
   int sign_at(std::size_t flat) const;
   // Element `flat` of a float64 array (is_double()), as it is.
   double double_at(std::size_t flat) const { return doubles_[flat]; }

@@ -207,3 +207,27 @@ def test_large_n_batch_in_parallel_equals_one_thread(n_corpus):
     one = fcstudy.force_closure(p, nn, mu, kernel="ns-n", threads=1)
     assert fcstudy.force_closure(p, nn, mu, kernel="ns-n", threads=2).tolist() == one.tolist()
     assert one.tolist() == np.concatenate([group["expected"]] * reps).tolist()
+
+
+@pytest.mark.parametrize("kernel,precision", [("ns-n", "double"), ("ns-n", "interval"), ("ns-n", "filtered"),
+                                              ("ns-n", "exact"), ("ns-n", "mpfr:60"), ("lp", "double"),
+                                              ("hull-exact", "exact"), ("qhull", "double")])
+def test_float64_n_contacts_equal_fraction_arrays(rng, kernel, precision):
+    # float64 N-contact arrays (converted into a reused grasp, mpq_set_d) and
+    # the same numbers as Fraction object arrays (converted once, up front):
+    # the same verdicts, also near the boundary (normals tilted by 2^-k) and
+    # with frictionless contacts.
+    seed = rng.randrange(1 << 32)
+    r = np.random.default_rng(seed)
+    for n in (1, 2, 4, 7):
+        m = 300
+        angles = r.uniform(0, 2 * np.pi, size=(m, n))
+        p = np.stack([np.cos(angles), np.sin(angles)], axis=-1) * 2.0 ** r.integers(-10, 10, size=(m, 1, 1))
+        tilt = 2.0 ** -r.integers(1, 53, size=(m, n, 1)) * r.choice([-1, 0, 1], size=(m, n, 1))
+        normals = -p + tilt * p[..., ::-1]
+        normals[np.all(normals == 0, axis=-1)] = 1.0
+        mu = r.choice([0.0, 2.0 ** -30, 1120 / 6351, 0.5], size=(m, n))
+        fast = fcstudy.force_closure(p, normals, mu, kernel=kernel, precision=precision)
+        frac = np.vectorize(Fraction, otypes=[object])
+        exact = fcstudy.force_closure(frac(p), frac(normals), frac(mu), kernel=kernel, precision=precision)
+        assert fast.tolist() == exact.tolist(), (n, seed)
