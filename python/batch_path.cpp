@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <ctime>
 #include <vector>
 
 #include <omp.h>
@@ -77,17 +78,20 @@ void batch_verdicts(const GraspArrays& arrays, std::string_view kernel, const Pr
   });
 }
 
-std::pair<double, std::uint64_t> time_batch_call(const GraspArrays& arrays, std::string_view kernel,
-                                                 const PrecisionChoice& precision, int passes) {
+BatchTiming time_batch_call(const GraspArrays& arrays, std::string_view kernel, const PrecisionChoice& precision,
+                            int passes) {
   Lanes all;
   const GraspBatch b = all.fill(arrays, 0, arrays.size());
+  passes = std::max(passes, 1);
+  const std::clock_t cpu0 = std::clock();
   const Timing t = best_of(passes, [&] {
     fc::force_closure(b, Span<Verdict>(all.verdicts), kernel, precision);
     std::uint64_t closures = 0;
     for (Verdict v : all.verdicts) closures += v == Verdict::ForceClosure;
     return closures;
   });
-  return {t.best_seconds, t.result};
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / passes;
+  return {t.best_seconds, cpu, t.result};
 }
 
 }  // namespace fc::python

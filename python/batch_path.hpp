@@ -11,7 +11,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 
 #include "grasp_arrays.hpp"
 #include "kernels/registry.hpp"
@@ -31,9 +30,14 @@ void batch_verdicts(const GraspArrays& arrays, std::string_view kernel, const Pr
 // For the benchmark beside fcstudy.force_closure (python/bench): the
 // grasps of `arrays` laid out once as one GraspBatch (not timed), then the
 // best of `passes` timings of the single C++ call fc::force_closure on it
-// (one thread, the batch API alone). Returns seconds and the count of force
-// closures (to check against the module's verdicts).
-std::pair<double, std::uint64_t> time_batch_call(const GraspArrays& arrays, std::string_view kernel,
-                                                 const PrecisionChoice& precision, int passes);
+// (one thread, the batch API alone).
+struct BatchTiming {
+  double best_seconds;      // wall clock, the fastest pass
+  double cpu_seconds;       // processor time a pass (std::clock): on a loaded
+                            // machine the figure that compares with others
+  std::uint64_t closures;   // force closures, to check against the module
+};
+BatchTiming time_batch_call(const GraspArrays& arrays, std::string_view kernel, const PrecisionChoice& precision,
+                            int passes);
 
 }  // namespace fc::python

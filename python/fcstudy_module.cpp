@@ -156,12 +156,12 @@ py::tuple batch_seconds(py::handle points, py::handle normals, py::handle mu, co
   (void)Classifier(kernel, p);
   const GraspArrays arrays(points, normals, mu, 2);
   if (!arrays.all_double()) throw py::type_error("_batch_seconds takes float64 arrays");
-  std::pair<double, std::uint64_t> r;
+  BatchTiming t{};
   {
     py::gil_scoped_release release;
-    r = time_batch_call(arrays, kernel, p, passes);
+    t = time_batch_call(arrays, kernel, p, passes);
   }
-  return py::make_tuple(r.first, r.second);
+  return py::make_tuple(t.best_seconds, t.cpu_seconds, t.closures);
 }
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -239,9 +239,9 @@ PYBIND11_MODULE(fcstudy, m) {
         "(mu >= 0); N = 3 otherwise as three-contact lines (mu > 0).");
   m.def("_batch_seconds", &batch_seconds, "points"_a, "normals"_a, "mu"_a, "kernel"_a = "ns",
         "precision"_a = "filtered", "passes"_a = 1,
-        "For benchmarks: (seconds, force closures) of the one C++ batch call fc::force_closure\n"
-        "(one thread) on float64 three-contact arrays, laid out as a batch beforehand (not timed);\n"
-        "the best of `passes` runs.");
+        "For benchmarks: (best wall seconds, CPU seconds a pass, force closures) of the one C++\n"
+        "batch call fc::force_closure (one thread) on float64 three-contact arrays, laid out as a\n"
+        "batch beforehand (not timed); the wall time is the best of `passes` runs.");
   m.def("kernels", &kernels,
         "The force-closure kernels as `fcstudy kernels` lists them: one dict a kernel with\n"
         "name, dim (2 or 3), command, summary, source, precisions and limits.");
