@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include "number_array.hpp"
 #include "predicates/number_types.hpp"
 #include "support/durable_file.hpp"
+#include "support/parallel.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -191,13 +193,29 @@ void write_grasp_file(const std::string& path, py::handle points, py::handle nor
   } else if (!many && arrays.all_double()) {
     // float64 three-contact arrays: the lines straight from the doubles
     // (append_grasp_line, the same text as the exact route below).
-    text.reserve(arrays.size() * 280);
-    DoubleContacts k;
-    for (std::size_t i = 0; i < arrays.size(); ++i) {
-      for (std::size_t c = 0; c < 3; ++c)
-        k[c] = {arrays.point(i, c, 0), arrays.point(i, c, 1), arrays.normal(i, c, 0), arrays.normal(i, c, 1),
-                arrays.mu(i, c)};
-      append_grasp_line(text, k, verdicts[i]);
+    // In chunks on every core with the GIL released, joined in order.
+    constexpr std::size_t kChunk = 16384;
+    const std::size_t m = arrays.size(), chunks = (m + kChunk - 1) / kChunk;
+    std::vector<std::string> parts(chunks);
+    {
+      py::gil_scoped_release release;
+      parallel_sum(chunks, 0, [&](std::size_t k) -> std::uint64_t {
+        std::string& part = parts[k];
+        const std::size_t end = std::min(m, (k + 1) * kChunk);
+        part.reserve((end - k * kChunk) * 300);
+        DoubleContacts g;
+        for (std::size_t i = k * kChunk; i < end; ++i) {
+          for (std::size_t c = 0; c < 3; ++c)
+            g[c] = {arrays.point(i, c, 0), arrays.point(i, c, 1), arrays.normal(i, c, 0), arrays.normal(i, c, 1),
+                    arrays.mu(i, c)};
+          append_grasp_line(part, g, verdicts[i]);
+        }
+        return 0;
+      });
+      std::size_t size = 0;
+      for (const std::string& part : parts) size += part.size();
+      text.reserve(size);
+      for (std::string& part : parts) text += part, std::string().swap(part);
     }
   } else {
     // Line by line: a vector of every exact grasp would cost about 1 KB a
