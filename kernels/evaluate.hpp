@@ -80,16 +80,20 @@ struct PlanarGrasps : WithoutOptionalStages {
 
   template <class Kernel>
   static constexpr bool static_stage_for = has_static_filter<Kernel>::value;
+  // The unit-size grasp in the kernel's static number type, run through
+  // certified_run: FlaggingStaticDouble where the kernel allows the no-throw
+  // protocol (an uncertain sign, mostly an exact zero on a degenerate grasp,
+  // then costs a flag instead of a throw), else StaticFilterDouble.
+  // Flattened: left to itself GCC keeps the kernel out of line here (behind
+  // certified_run's handler), and the call, the copy of the dual
+  // configuration and the lost scheduling made the stage cost about twice
+  // the double kernel, which the callers' loops inline.
   template <class Kernel, class Fast>
-  static std::optional<bool> static_stage(const Kernel& kernel, const Fast& fast) {
-    ConeGrasp<StaticFilterDouble> unit;
-    if (to_static_filter_grasp(fast, unit) && static_torques_certain(unit)) {
-      try {
-        return kernel(unit);
-      } catch (const Uncertain&) {  // the semi-static stage tries next
-      }
-    }
-    return std::nullopt;
+  FC_FLATTEN static std::optional<bool> static_stage(const Kernel& kernel, const Fast& fast) {
+    using NT = std::conditional_t<has_no_throw_static_filter<Kernel>::value, FlaggingStaticDouble, StaticFilterDouble>;
+    ConeGrasp<NT> unit;
+    if (!to_static_filter_grasp(fast, unit)) return std::nullopt;  // the semi-static stage tries next
+    return certified_run(kernel, unit);
   }
 
   // Where the static bound fails the value is mostly an exact zero (a

@@ -16,7 +16,8 @@
 //   in_semi_static_range(r), rescale_to_unit_size(r)
 //                               on the SemiStaticDouble rounding;
 //   static_stage_for<Kernel>, static_stage(kernel, fast)
-//                               the static stage (Kinds without one inherit
+//                               the static stage, its kernel run through
+//                               certified_run (Kinds without one inherit
 //                               WithoutOptionalStages: false, no stage);
 //   exact_after_static(kernel, g)
 //                               with a static stage: a cheap exact route
@@ -52,6 +53,14 @@
 #include "kernels/verdict.hpp"
 #include "predicates/precision.hpp"
 
+// Inline every call inside a function (for a stage whose cost is that of
+// the kernel it runs, see kernels/evaluate.hpp's static stage).
+#if defined(__GNUC__)
+#define FC_FLATTEN __attribute__((flatten))
+#else
+#define FC_FLATTEN
+#endif
+
 namespace fc {
 
 // The base of a Kind without a static or a certified stage; a Kind that has
@@ -64,6 +73,24 @@ struct WithoutOptionalStages {
   template <class Kernel>
   static constexpr bool certified_stage_for = false;
 };
+
+// One stage's run of a kernel: its verdict if every sign was certified,
+// else nothing. The one place where an uncertain sign is caught, in either
+// protocol of predicates/sign.hpp: a thrown fc::Uncertain, or (for the
+// no-throw number types) the per-thread flag, cleared before the run and
+// read after it, so that a flagged run is discarded whatever it answered.
+// Kinds' own stages (static_stage, certified_stage) run their kernels
+// through it too.
+template <class Kernel, class G>
+std::optional<bool> certified_run(const Kernel& kernel, const G& g) {
+  clear_uncertain_sign();
+  try {
+    const bool fc = kernel(g);
+    if (!uncertain_sign_seen()) return fc;
+  } catch (const Uncertain&) {
+  }
+  return std::nullopt;
+}
 
 template <class Kind, class Policy>
 struct PolicyEvaluation {
@@ -78,11 +105,9 @@ struct PolicyEvaluation<Kind, precision::Interval> {
   template <class Kernel>
   static Verdict run(const Kernel& kernel, const typename Kind::Input& g, FilterStats* = nullptr) {
     CGAL::Protect_FPU_rounding<true> upward;  // once per evaluation, not per operation
-    try {
-      return verdict(kernel(Kind::template rounded<fc::Interval>(g)));
-    } catch (const Uncertain&) {
-      return Verdict::Undecided;
-    }
+    if (const std::optional<bool> fc = certified_run(kernel, Kind::template rounded<fc::Interval>(g)))
+      return verdict(*fc);
+    return Verdict::Undecided;
   }
 };
 
@@ -144,11 +169,9 @@ struct PolicyEvaluation<Kind, precision::Filtered> : Kind::Names {
         if (Kind::rescale_to_unit_size(*unit) && Kind::in_semi_static_range(*unit)) semi_static = &*unit;
       }
       if (semi_static) {
-        try {
-          const bool fc = kernel(*semi_static);
+        if (const std::optional<bool> fc = certified_run(kernel, *semi_static)) {
           count_stage(stats, FilterStage::SemiStatic);
-          return verdict(fc);
-        } catch (const Uncertain&) {
+          return verdict(*fc);
         }
         if constexpr (Kind::template certified_stage_for<Kernel>) {
           if (const std::optional<bool> fc = Kind::certified_stage(kernel, *semi_static, exact())) {
@@ -161,19 +184,15 @@ struct PolicyEvaluation<Kind, precision::Filtered> : Kind::Names {
       // the magnitudes: it certifies some signs the semi-static bound does
       // not, and takes the inputs powers of two cannot bring into range.
       if (!semi_static || Kind::bounded_after_uncertain) {
-        try {
-          const bool fc = kernel(Kind::template rounded<BoundedDouble>(exact()));
+        if (const std::optional<bool> fc = certified_run(kernel, Kind::template rounded<BoundedDouble>(exact()))) {
           count_stage(stats, FilterStage::Bounded);
-          return verdict(fc);
-        } catch (const Uncertain&) {
+          return verdict(*fc);
         }
       }
     } else {
-      try {
-        const bool fc = kernel(fast);
+      if (const std::optional<bool> fc = certified_run(kernel, fast)) {
         count_stage(stats, FilterStage::Bounded);
-        return verdict(fc);
-      } catch (const Uncertain&) {
+        return verdict(*fc);
       }
     }
     if (stats) ++stats->fallbacks;

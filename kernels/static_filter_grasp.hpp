@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "kernels/cone_grasp.hpp"
 #include "predicates/semi_static_double.hpp"
@@ -41,13 +42,22 @@ namespace detail {
 inline double plain_value(double v) { return v; }
 inline double plain_value(const SemiStaticDouble& v) { return v.value(); }
 
-// The power of two 2^-k taking m (the largest magnitude of a group) into
-// [1, 2); ok becomes false when m is not in [2^-900, 2^1023) (zero,
-// subnormal, tiny, huge, inf or NaN).
-inline double unit_scale(double m, bool& ok) {
+// The magnitude of v as its bits without the sign: for doubles, |a| < |b|
+// iff these compare so as unsigned integers, and every NaN lies above inf,
+// so the largest of a group is found in integer max operations and a value
+// that is not finite makes its group's largest not finite too (no separate
+// finiteness test, no fabs).
+inline std::uint64_t magnitude_bits(double v) {
   std::uint64_t bits;
-  std::memcpy(&bits, &m, sizeof bits);
-  const int biased = static_cast<int>(bits >> 52);  // m >= 0: no sign bit
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits & ~(std::uint64_t{1} << 63);
+}
+
+// The power of two 2^-k taking m (the magnitude bits of a group's largest
+// number) into [1, 2); ok becomes false when that number is not in
+// [2^-900, 2^1023) (zero, subnormal, tiny, huge, inf or NaN).
+inline double unit_scale(std::uint64_t m, bool& ok) {
+  const int biased = static_cast<int>(m >> 52);
   ok &= biased >= 1023 - 900 && biased <= 2045;
   const std::uint64_t scale_bits = static_cast<std::uint64_t>(2046 - biased) << 52;
   double s;
@@ -57,26 +67,24 @@ inline double unit_scale(double m, bool& ok) {
 
 }  // namespace detail
 
-// The static filter's grasp from a double (or semi-static) one; false, with
+// The static filter's grasp from a double (or semi-static) one, in either
+// form of the static filter's number (throwing or flagging); false, with
 // `out` unspecified, if the filter's contract cannot be met.
-template <class NT>
-bool to_static_filter_grasp(const ConeGrasp<NT>& in, ConeGrasp<StaticFilterDouble>& out) {
+template <class NT, class U>
+bool to_static_filter_grasp(const ConeGrasp<NT>& in, ConeGrasp<BasicStaticFilterDouble<U>>& out) {
+  using detail::magnitude_bits;
   using detail::plain_value;
-  double positions = 0, finite = 0;  // finite stays 0 unless some value is inf or NaN
-  for (const auto& c : in.c) {
-    const double x = plain_value(c.x), y = plain_value(c.y);
-    positions = std::max({positions, std::fabs(x), std::fabs(y)});
-    finite += x * 0.0 + y * 0.0;
-  }
+  std::uint64_t positions = 0;
+  for (const auto& c : in.c)
+    positions = std::max({positions, magnitude_bits(plain_value(c.x)), magnitude_bits(plain_value(c.y))});
   bool ok = true;
   const double sp = detail::unit_scale(positions, ok);
   for (int i = 0; i < 3; ++i) {
     const auto& c = in.c[i];
     auto& o = out.c[i];
     const double lx = plain_value(c.lx), ly = plain_value(c.ly), rx = plain_value(c.rx), ry = plain_value(c.ry);
-    finite += lx * 0.0 + ly * 0.0 + rx * 0.0 + ry * 0.0;
-    const double sl = detail::unit_scale(std::max(std::fabs(lx), std::fabs(ly)), ok);
-    const double sr = detail::unit_scale(std::max(std::fabs(rx), std::fabs(ry)), ok);
+    const double sl = detail::unit_scale(std::max(magnitude_bits(lx), magnitude_bits(ly)), ok);
+    const double sr = detail::unit_scale(std::max(magnitude_bits(rx), magnitude_bits(ry)), ok);
     o.x = plain_value(c.x) * sp;
     o.y = plain_value(c.y) * sp;
     o.lx = lx * sl;
@@ -84,25 +92,18 @@ bool to_static_filter_grasp(const ConeGrasp<NT>& in, ConeGrasp<StaticFilterDoubl
     o.rx = rx * sr;
     o.ry = ry * sr;
   }
-  return ok && finite == 0.0;
+  return ok;
 }
 
-// False when one of the four torques NS-hom's step 2 takes about contact 0
-// (its default origin) is within the static bound, which is exactly when
-// the static kernel would throw on it: the same expression in the same
-// double operations. A zero torque (a dual point at infinity, a repeated
-// contact) is the commonest degeneracy, and a C++ throw costs some twenty
-// double builds of NS-hom, so the filtered policy asks this first.
-inline bool static_torques_certain(const ConeGrasp<StaticFilterDouble>& g) {
-  const auto& o = g.c[0];
-  bool certain = true;
-  for (int i = 1; i < 3; ++i) {
-    const auto& c = g.c[i];
-    const double dx = (c.x - o.x).value(), dy = (c.y - o.y).value();
-    for (const double t : {dx * c.ly.value() - dy * c.lx.value(), dx * c.ry.value() - dy * c.rx.value()})
-      certain &= t > StaticFilterDouble::kTorque || t < -StaticFilterDouble::kTorque;
-  }
-  return certain;
-}
+// A static-filter kernel (has_static_filter) that also declares
+// `static constexpr bool static_filter_no_throw = true` may run on
+// FlaggingStaticDouble: its control flow is finite and in range for any
+// sequence of signs (predicates/static_filter_double.hpp argues it for
+// NS-hom), so an uncertain sign costs a flag instead of a throw.
+template <class Kernel, class = void>
+struct has_no_throw_static_filter : std::false_type {};
+template <class Kernel>
+struct has_no_throw_static_filter<Kernel, std::void_t<decltype(Kernel::static_filter_no_throw)>>
+    : std::bool_constant<Kernel::static_filter_no_throw> {};
 
 }  // namespace fc

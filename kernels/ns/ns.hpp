@@ -111,6 +111,9 @@ struct NsHomogeneousKernel {
   // Its generic path takes only torque and orientation signs, the ones
   // predicates/static_filter_double.hpp bounds.
   static constexpr bool static_filter = true;
+  // Finite, in-range control flow for any sign sequence (argued in
+  // predicates/static_filter_double.hpp): the static stage runs it no-throw.
+  static constexpr bool static_filter_no_throw = true;
   // Every predicate is homogeneous in each dual point and survives the map
   // diag(1, 1, L); the interior point s1 + s2 may move within ri(s), which
   // Algorithm 2 allows: the verdict is the same on integer-scaled input.
