@@ -16,8 +16,9 @@
 // tau = d x e (d = p_i - p_0) and orientations of three homogeneous dual
 // points. Every other relation (coincidence, order along a line, directions
 // at infinity) is reached only after an orientation is exactly zero, which a
-// static filter never certifies; for that reason they throw fc::Uncertain here
-// (overloads below), and so does any sign the filter cannot certify.
+// static filter never certifies; for that reason they are uncertain here
+// (overloads below), and so is any sign the filter cannot certify (thrown or
+// flagged, by the form: see below).
 //
 // Error model: u = 2^-53; each +, -, * commits at most u|result| + 2^-1074
 // (the subnormal term is below 2^-1000 of every margin left below and is not

@@ -118,7 +118,7 @@ TEST_CASE("the no-throw static stage agrees with hull-exact on every planar corp
   // which is why a flagged run must be discarded).
   CHECK(certified > 500);
   CHECK(flagged > 200);
-  WARN("flagged runs whose raw answer was wrong: " << flagged_wrong);
+  CHECK(flagged_wrong > 0);
 }
 
 TEST_CASE("the no-throw static stage agrees with hull-exact on the test families", "[static-filter][no-throw]") {
