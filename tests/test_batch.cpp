@@ -7,6 +7,7 @@
 // stages the batch counts, which must be the one-grasp path's counts.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -92,6 +93,17 @@ void check_same_stats(const fc::ClassifyStats& a, const fc::ClassifyStats& b) {
   for (int s = 0; s < fc::kFilterStages; ++s) CHECK(a.filter.decided[s] == b.filter.decided[s]);
 }
 
+// Runs the batch's lanes with one variant while in scope; the widest again after.
+struct LaneTarget {
+  explicit LaneTarget(const std::string& target) {
+    fc::force_batch_lanes_target(target);
+    REQUIRE(fc::batch_lanes_target() == target);
+  }
+  ~LaneTarget() { fc::force_batch_lanes_target(""); }
+  LaneTarget(const LaneTarget&) = delete;
+  LaneTarget& operator=(const LaneTarget&) = delete;
+};
+
 // The grasps that are exactly doubles, as a structure of arrays.
 fc::GraspBatchStorage doubles_of(const std::vector<fc::Grasp>& grasps, std::vector<fc::Grasp>* kept) {
   fc::GraspBatchStorage s;
@@ -118,29 +130,33 @@ TEST_CASE("batch verdicts are the one-grasp verdicts on every corpus, ns and ns-
                                           precision(Kind::Mpfr, 80)};
   for (const char* kernel : {"ns-hom", "ns"})
     for (const fc::PrecisionChoice& p : policies) {
-      INFO(kernel << " " << p.name());
-      fc::ClassifyStats want_stats, got_stats, soa_stats, soa_want_stats;
+      fc::ClassifyStats want_stats, soa_want_stats;
       const std::vector<fc::Verdict> want = one_at_a_time(grasps, kernel, p, want_stats);
-      std::vector<fc::Verdict> got(grasps.size());
-      fc::force_closure(fc::Span<const fc::Grasp>(grasps), fc::Span<fc::Verdict>(got), kernel, p, &got_stats);
-      std::size_t differ = 0;
-      for (std::size_t i = 0; i < grasps.size(); ++i) differ += got[i] != want[i];
-      CHECK(differ == 0);
-      check_same_stats(got_stats, want_stats);
-
-      // The doubles entry, on the grasps that are doubles.
       const std::vector<fc::Verdict> soa_want = one_at_a_time(lanes, kernel, p, soa_want_stats);
-      std::vector<fc::Verdict> soa_got(lanes.size());
-      fc::force_closure(soa.view(), fc::Span<fc::Verdict>(soa_got), kernel, p, &soa_stats);
-      differ = 0;
-      for (std::size_t i = 0; i < lanes.size(); ++i) differ += soa_got[i] != soa_want[i];
-      CHECK(differ == 0);
-      check_same_stats(soa_stats, soa_want_stats);
-      if (p.kind == Kind::Filtered && std::string(kernel) == "ns-hom") {
-        // Both halves ran: lanes the batch decided, and lanes it handed on
-        // to the later stages (degenerate and scaled grasps).
-        CHECK(soa_stats.filter.decided_by(fc::FilterStage::Static) > lanes.size() / 4);
-        CHECK(soa_stats.filter.decided_by(fc::FilterStage::Static) < lanes.size());
+      for (const std::string& target : fc::batch_lanes_targets()) {
+        INFO(kernel << " " << p.name() << ", lanes " << target);
+        LaneTarget forced(target);
+        fc::ClassifyStats got_stats, soa_stats;
+        std::vector<fc::Verdict> got(grasps.size());
+        fc::force_closure(fc::Span<const fc::Grasp>(grasps), fc::Span<fc::Verdict>(got), kernel, p, &got_stats);
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < grasps.size(); ++i) differ += got[i] != want[i];
+        CHECK(differ == 0);
+        check_same_stats(got_stats, want_stats);
+
+        // The doubles entry, on the grasps that are doubles.
+        std::vector<fc::Verdict> soa_got(lanes.size());
+        fc::force_closure(soa.view(), fc::Span<fc::Verdict>(soa_got), kernel, p, &soa_stats);
+        differ = 0;
+        for (std::size_t i = 0; i < lanes.size(); ++i) differ += soa_got[i] != soa_want[i];
+        CHECK(differ == 0);
+        check_same_stats(soa_stats, soa_want_stats);
+        if (p.kind == Kind::Filtered && std::string(kernel) == "ns-hom") {
+          // Both halves ran: lanes the batch decided, and lanes it handed on
+          // to the later stages (degenerate and scaled grasps).
+          CHECK(soa_stats.filter.decided_by(fc::FilterStage::Static) > lanes.size() / 4);
+          CHECK(soa_stats.filter.decided_by(fc::FilterStage::Static) < lanes.size());
+        }
       }
     }
 }
@@ -185,12 +201,17 @@ TEST_CASE("batch: block tails, M = 0, and lanes the batch hands on", "[batch]") 
     REQUIRE(lanes.size() == m);
     for (Kind kind : {Kind::Double, Kind::Filtered})
       for (const char* kernel : {"ns-hom", "ns"}) {
-        fc::ClassifyStats want_stats, got_stats;
+        fc::ClassifyStats want_stats;
         const std::vector<fc::Verdict> want = one_at_a_time(grasps, kernel, precision(kind), want_stats);
-        std::vector<fc::Verdict> got(m, fc::Verdict::Undecided);
-        fc::force_closure(soa.view(), fc::Span<fc::Verdict>(got), kernel, precision(kind), &got_stats);
-        CHECK(got == want);
-        check_same_stats(got_stats, want_stats);
+        for (const std::string& target : fc::batch_lanes_targets()) {
+          INFO(kernel << " " << precision(kind).name() << ", lanes " << target);
+          LaneTarget forced(target);
+          fc::ClassifyStats got_stats;
+          std::vector<fc::Verdict> got(m, fc::Verdict::Undecided);
+          fc::force_closure(soa.view(), fc::Span<fc::Verdict>(got), kernel, precision(kind), &got_stats);
+          CHECK(got == want);
+          check_same_stats(got_stats, want_stats);
+        }
       }
   }
   // Three lanes with one mu array for all contacts (one mu a grasp).
@@ -254,4 +275,29 @@ TEST_CASE("batch refuses what is not a batch of grasps", "[batch]") {
   tiny /= mpq_class(mpz_class(1) << 1100);
   CHECK_FALSE(fc::exact_double(tiny, d));
   CHECK(std::string(fc::batch_lanes_target()).size() > 0);
+}
+
+TEST_CASE("batch lane variants: the machine's, the widest by default, and a forced one", "[batch]") {
+  const std::vector<std::string> targets = fc::batch_lanes_targets();
+  std::string all;
+  for (const std::string& t : targets) all += t + " ";
+  WARN("lane variants this machine runs: " << all);
+  REQUIRE(!targets.empty());
+  CHECK(targets.back() == "baseline");
+  CHECK(fc::batch_lanes_target() == targets.front());
+  for (const std::string& t : targets) {
+    LaneTarget forced(t);
+    CHECK(fc::batch_lanes_target() == t);
+  }
+  CHECK(fc::batch_lanes_target() == targets.front());
+  CHECK_THROWS_AS(fc::force_batch_lanes_target("sse9"), std::invalid_argument);
+  for (const char* t : {"avx512", "avx2"})
+    if (std::find(targets.begin(), targets.end(), t) == targets.end())
+      CHECK_THROWS_AS(fc::force_batch_lanes_target(t), std::invalid_argument);
+#if defined(__x86_64__)
+  // x86-64 machines have had AVX2 for a decade: a list without it would mean
+  // the run-time check, not the machine, is wrong (FC_LANES_NO_AVX2=1 skips
+  // this on an older machine).
+  if (!std::getenv("FC_LANES_NO_AVX2")) CHECK(targets.size() >= 2);
+#endif
 }

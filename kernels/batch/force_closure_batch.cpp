@@ -2,6 +2,8 @@
 
 #include <CGAL/FPU.h>
 
+#include <atomic>
+#include <cstdint>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -21,23 +23,69 @@ FC_LANES_INLINE void lane_blocks(const GraspBatch& b, Verdict* out) {
     batch::ns_lane_block<Lanes, Static>(b, begin, std::min(batch::kLaneBlock, b.size - begin), out + begin);
 }
 
-// One clone a vector width, the widest the machine has chosen when the
-// program starts (GCC's ifunc resolver): the build never assumes the
-// machine it runs on.
-#if defined(__GNUC__) && defined(__x86_64__)
-#define FC_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define FC_LANE_CLONES
-#endif
+// The three lane builds the batch runs.
+enum class LaneModel { HomogeneousDouble, HomogeneousStatic, FlaggedDouble };
 
-FC_LANE_CLONES void lanes_homogeneous_double(const GraspBatch& b, Verdict* out) {
-  lane_blocks<batch::HomogeneousLanes, false>(b, out);
+FC_LANES_INLINE void lane_model_blocks(LaneModel model, const GraspBatch& b, Verdict* out) {
+  switch (model) {
+    case LaneModel::HomogeneousDouble: return lane_blocks<batch::HomogeneousLanes, false>(b, out);
+    case LaneModel::HomogeneousStatic: return lane_blocks<batch::HomogeneousLanes, true>(b, out);
+    case LaneModel::FlaggedDouble: return lane_blocks<batch::FlaggedLanes, false>(b, out);
+  }
 }
-FC_LANE_CLONES void lanes_homogeneous_static(const GraspBatch& b, Verdict* out) {
-  lane_blocks<batch::HomogeneousLanes, true>(b, out);
+
+// One variant a vector width, each its own function so that a test can run
+// every one the machine has; the widest the machine supports runs unless a
+// test forces another (force_batch_lanes_target). The build never assumes
+// the machine it runs on: the run-time check picks.
+#if defined(__GNUC__) && defined(__x86_64__)
+#define FC_LANES_X86 1
+__attribute__((target("avx512f"))) void lanes_avx512(LaneModel model, const GraspBatch& b, Verdict* out) {
+  lane_model_blocks(model, b, out);
 }
-FC_LANE_CLONES void lanes_flagged_double(const GraspBatch& b, Verdict* out) {
-  lane_blocks<batch::FlaggedLanes, false>(b, out);
+__attribute__((target("avx2"))) void lanes_avx2(LaneModel model, const GraspBatch& b, Verdict* out) {
+  lane_model_blocks(model, b, out);
+}
+#endif
+void lanes_baseline(LaneModel model, const GraspBatch& b, Verdict* out) { lane_model_blocks(model, b, out); }
+
+// Widest first; index in kLaneTargets.
+constexpr const char* kLaneTargets[] = {"avx512", "avx2", "baseline"};
+constexpr int kBaselineTarget = 2;
+
+bool lane_target_supported(int t) {
+#if defined(FC_LANES_X86)
+  __builtin_cpu_init();
+  if (t == 0) return __builtin_cpu_supports("avx512f");
+  if (t == 1) return __builtin_cpu_supports("avx2");
+#endif
+  return t == kBaselineTarget;
+}
+
+int widest_lane_target() {
+  static const int widest = [] {
+    int t = 0;
+    while (!lane_target_supported(t)) ++t;
+    return t;
+  }();
+  return widest;
+}
+
+std::atomic<int> forced_lane_target{-1};
+
+int lane_target() {
+  const int forced = forced_lane_target.load(std::memory_order_relaxed);
+  return forced >= 0 ? forced : widest_lane_target();
+}
+
+void run_lane_model(LaneModel model, const GraspBatch& b, Verdict* out) {
+  switch (lane_target()) {
+#if defined(FC_LANES_X86)
+    case 0: return lanes_avx512(model, b, out);
+    case 1: return lanes_avx2(model, b, out);
+#endif
+    default: return lanes_baseline(model, b, out);
+  }
 }
 
 // Lane i as the cone grasp the one-grasp build makes of its exact grasp:
@@ -72,17 +120,20 @@ bool lane_ok(const GraspBatch& b, std::size_t i, int c, const char** problem) {
 }
 
 void check_lanes(const GraspBatch& b) {
-  bool ok = true;
+  // Truth values as 64-bit integers, one a lane: the vectoriser takes these
+  // (a chain of bools it does not, and the scalar loop costs as much as the
+  // lanes themselves).
+  std::int64_t bad = 0;
   for (int c = 0; c < 3; ++c) {
     const double *X = b.x[c], *Y = b.y[c], *NX = b.nx[c], *NY = b.ny[c], *MU = b.mu[c];
-    bool all = true;
     for (std::size_t i = 0; i < b.size; ++i) {
       // v - v is 0 exactly when v is finite.
       const double finite = (X[i] - X[i]) + (Y[i] - Y[i]) + (NX[i] - NX[i]) + (NY[i] - NY[i]) + (MU[i] - MU[i]);
-      all &= (finite == 0.0) & ((NX[i] != 0.0) | (NY[i] != 0.0)) & (MU[i] > 0.0);
+      bad |= std::int64_t{!(finite == 0.0)} | (std::int64_t{NX[i] == 0.0} & std::int64_t{NY[i] == 0.0}) |
+             std::int64_t{!(MU[i] > 0.0)};
     }
-    ok &= all;
   }
+  const bool ok = bad == 0;
   if (ok) return;
   const char* problem = nullptr;
   for (std::size_t i = 0; i < b.size; ++i)
@@ -150,9 +201,10 @@ void run_lanes(const GraspBatch& b, const Grasp* const* originals, Verdict* out,
     return;
   }
 
-  if (paper) lanes_flagged_double(b, out);
-  else if (kind == Kind::Double) lanes_homogeneous_double(b, out);
-  else lanes_homogeneous_static(b, out);
+  run_lane_model(paper                ? LaneModel::FlaggedDouble
+                 : kind == Kind::Double ? LaneModel::HomogeneousDouble
+                                        : LaneModel::HomogeneousStatic,
+                 b, out);
 
   std::uint64_t decided = 0, force_closure = 0;
   for (std::size_t i = 0; i < b.size; ++i) {
@@ -244,13 +296,28 @@ void force_closure(Span<const Grasp* const> grasps, Span<Verdict> verdicts, std:
 
 bool has_batch_lanes(std::string_view kernel) { return kernel == "ns-hom" || kernel == "ns"; }
 
-const char* batch_lanes_target() {
-#if defined(__GNUC__) && defined(__x86_64__)
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) return "avx512";
-  if (__builtin_cpu_supports("avx2")) return "avx2";
-#endif
-  return "baseline";
+const char* batch_lanes_target() { return kLaneTargets[lane_target()]; }
+
+std::vector<std::string> batch_lanes_targets() {
+  std::vector<std::string> out;
+  for (int t = 0; t <= kBaselineTarget; ++t)
+    if (lane_target_supported(t)) out.emplace_back(kLaneTargets[t]);
+  return out;
+}
+
+void force_batch_lanes_target(std::string_view target) {
+  if (target.empty()) {
+    forced_lane_target.store(-1);
+    return;
+  }
+  for (int t = 0; t <= kBaselineTarget; ++t) {
+    if (target != kLaneTargets[t]) continue;
+    if (!lane_target_supported(t))
+      throw std::invalid_argument("this machine cannot run the " + std::string(target) + " lanes");
+    forced_lane_target.store(t);
+    return;
+  }
+  throw std::invalid_argument("no lane variant named " + std::string(target));
 }
 
 }  // namespace fc

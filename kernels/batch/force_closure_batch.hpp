@@ -12,7 +12,9 @@
 // that path.
 #pragma once
 
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "corpus/grasp.hpp"
 #include "kernels/batch/grasp_batch.hpp"
@@ -43,8 +45,16 @@ void force_closure(Span<const Grasp* const> grasps, Span<Verdict> verdicts, std:
 // precision (ns-hom: double, filtered; ns: double).
 bool has_batch_lanes(std::string_view kernel);
 
-// Which cores run the lanes on this machine: "avx512", "avx2" or "baseline".
+// Which variant of the lanes runs: "avx512", "avx2" or "baseline" (plain
+// SSE2 on x86-64, the compiler's default elsewhere); the widest this machine
+// supports unless force_batch_lanes_target() chose another.
 const char* batch_lanes_target();
+// The variants this machine can run, widest first ("baseline" always).
+std::vector<std::string> batch_lanes_targets();
+// For tests and measurements: run the named variant from now on ("": the
+// widest again). Throws std::invalid_argument for an unknown name or one
+// this machine cannot run. Not for use while batches run on other threads.
+void force_batch_lanes_target(std::string_view target);
 
 // Adds b's counters to a (every filter stage included).
 void add_classify_stats(ClassifyStats& a, const ClassifyStats& b);
