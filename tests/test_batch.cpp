@@ -284,12 +284,15 @@ TEST_CASE("batch lane variants: the machine's, the widest by default, and a forc
   WARN("lane variants this machine runs: " << all);
   REQUIRE(!targets.empty());
   CHECK(targets.back() == "baseline");
-  CHECK(fc::batch_lanes_target() == targets.front());
+  // Without AVX2 the unforced batch runs one grasp at a time (its SSE2 lanes
+  // are slower than that); a forced baseline still runs the lanes.
+  const std::string by_default = targets.front() == "baseline" ? "none (one grasp at a time)" : targets.front();
+  CHECK(fc::batch_lanes_target() == by_default);
   for (const std::string& t : targets) {
     LaneTarget forced(t);
     CHECK(fc::batch_lanes_target() == t);
   }
-  CHECK(fc::batch_lanes_target() == targets.front());
+  CHECK(fc::batch_lanes_target() == by_default);
   CHECK_THROWS_AS(fc::force_batch_lanes_target("sse9"), std::invalid_argument);
   for (const char* t : {"avx512", "avx2"})
     if (std::find(targets.begin(), targets.end(), t) == targets.end())

@@ -78,6 +78,11 @@ int lane_target() {
   return forced >= 0 ? forced : widest_lane_target();
 }
 
+// Without AVX2 the lanes lose: the SSE2 build of a block is about three
+// times slower than the one-grasp path (measured), so unless a test forces
+// the baseline variant, such a machine runs one grasp at a time.
+bool lanes_pay() { return forced_lane_target.load(std::memory_order_relaxed) >= 0 || widest_lane_target() != kBaselineTarget; }
+
 void run_lane_model(LaneModel model, const GraspBatch& b, Verdict* out) {
   switch (lane_target()) {
 #if defined(FC_LANES_X86)
@@ -195,7 +200,8 @@ void run_lanes(const GraspBatch& b, const Grasp* const* originals, Verdict* out,
     }
     return;
   }
-  const bool lanes = (hom && (kind == Kind::Double || kind == Kind::Filtered)) || (paper && kind == Kind::Double);
+  const bool lanes =
+      lanes_pay() && ((hom && (kind == Kind::Double || kind == Kind::Filtered)) || (paper && kind == Kind::Double));
   if (!lanes) {
     for (std::size_t i = 0; i < b.size; ++i) out[i] = one.classify(grasp_of(i));
     return;
@@ -296,7 +302,7 @@ void force_closure(Span<const Grasp* const> grasps, Span<Verdict> verdicts, std:
 
 bool has_batch_lanes(std::string_view kernel) { return kernel == "ns-hom" || kernel == "ns"; }
 
-const char* batch_lanes_target() { return kLaneTargets[lane_target()]; }
+const char* batch_lanes_target() { return lanes_pay() ? kLaneTargets[lane_target()] : "none (one grasp at a time)"; }
 
 std::vector<std::string> batch_lanes_targets() {
   std::vector<std::string> out;

@@ -47,7 +47,9 @@ bool has_batch_lanes(std::string_view kernel);
 
 // Which variant of the lanes runs: "avx512", "avx2" or "baseline" (plain
 // SSE2 on x86-64, the compiler's default elsewhere); the widest this machine
-// supports unless force_batch_lanes_target() chose another.
+// supports unless force_batch_lanes_target() chose another. On a machine
+// with only the baseline, which is slower than one grasp at a time, no lanes
+// run unless forced: "none (one grasp at a time)".
 const char* batch_lanes_target();
 // The variants this machine can run, widest first ("baseline" always).
 std::vector<std::string> batch_lanes_targets();
