@@ -52,14 +52,8 @@
 
 #include "kernels/verdict.hpp"
 #include "predicates/precision.hpp"
+#include "support/compiler_hints.hpp"
 
-// Inline every call inside a function (for a stage whose cost is that of
-// the kernel it runs, see kernels/evaluate.hpp's static stage).
-#if defined(__GNUC__)
-#define FC_FLATTEN __attribute__((flatten))
-#else
-#define FC_FLATTEN
-#endif
 
 namespace fc {
 

@@ -16,14 +16,7 @@
 // fc, so argument-dependent lookup would not find its overload later).
 #include "predicates/dual_point.hpp"
 #include "predicates/number_types.hpp"
-
-// NS calls orient() some twenty times per grasp from a few hot loops; GCC's
-// size heuristics would otherwise keep it out of line.
-#if defined(__GNUC__)
-#define FC_HOT_INLINE inline __attribute__((always_inline))
-#else
-#define FC_HOT_INLINE inline
-#endif
+#include "support/compiler_hints.hpp"
 
 namespace fc {
 

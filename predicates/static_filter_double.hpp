@@ -78,12 +78,8 @@
 
 #include "predicates/orient.hpp"
 #include "predicates/sign.hpp"
+#include "support/compiler_hints.hpp"
 
-#if defined(__GNUC__)
-#define FC_UNLIKELY(x) __builtin_expect(!!(x), 0)
-#else
-#define FC_UNLIKELY(x) (x)
-#endif
 
 namespace fc {
 
