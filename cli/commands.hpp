@@ -18,8 +18,9 @@ void add_bench_command(CommandLine& cli);
 void add_reproduce_command(CommandLine& cli);
 void add_reproduce3d_command(CommandLine& cli);
 // The 3D quick study (`reproduce3d --quick`) into out_dir, its cache in
-// out_dir/cache: `reproduce --quick` runs it after the 2D one.
-int reproduce3d_quick(const std::string& out_dir, int threads, bool figures);
+// out_dir/cache unless !cache (reproduce --quick --no-cache): `reproduce
+// --quick` runs it after the 2D one.
+int reproduce3d_quick(const std::string& out_dir, int threads, bool figures, bool cache);
 void add_corpus_command(CommandLine& cli);
 void add_corpus3d_commands(CommandLine& cli, CLI::App& corpus);  // `corpus families3`, `corpus gen3d`
 void add_corpus3d_command(CommandLine& cli);                      // `corpus3d objects | sample | triples`

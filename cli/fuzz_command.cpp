@@ -201,6 +201,11 @@ void add_fuzz_command(CommandLine& cli) {
               "grasps a family, over all shards, 1 to 2^40 (default " + std::to_string(c.n) + ")");
   add_seed(*fuzz, c.seed, "corpus seed");
   add_threads(*fuzz, c.threads);
+  add_integer(*fuzz, "--chunk", c.chunk, 0, 1 << 16,
+              "planar: grasps a thread decides in one batch call before the\n"
+              "reference sees them, 0 one at a time; every count is the same\n"
+              "(default " + std::to_string(c.chunk) + ")",
+              "N");
   add_value(*fuzz, "--shard", "i/n",
             "test only the i-th of n contiguous slices of every family's\n"
             "indices; `fcstudy fuzz merge` joins the n directories into\n"

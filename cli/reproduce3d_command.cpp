@@ -119,11 +119,12 @@ int run_reproduce3d(Options& o) {
 
 }  // namespace
 
-int reproduce3d_quick(const std::string& out_dir, int threads, bool figures) {
+int reproduce3d_quick(const std::string& out_dir, int threads, bool figures, bool cache) {
   Options o;
   o.quick = true;
   o.out_dir = out_dir;
   o.cache_dir = out_dir + "/cache";
+  o.no_cache = !cache;  // reproduce --quick --no-cache keeps no 3D verdicts either
   o.no_figures = !figures;
   o.study.threads = threads;
   return run_reproduce3d(o);

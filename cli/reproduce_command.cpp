@@ -89,7 +89,7 @@ int run_reproduce(Options& o) {
     if (mpi::world().several()) {  // mpirun -n P: the cases spread over the ranks, rank 0 writes
       std::optional<StudyResult> gathered = run_study_on_ranks(options, callbacks);
       if (!gathered) {  // rank 0 writes the tables and files; every rank takes part in the 3D study
-        return o.quick && !o.no_3d ? reproduce3d_quick(o.out_dir + "/3d", options.threads, !o.no_figures) : kExitOk;
+        return o.quick && !o.no_3d ? reproduce3d_quick(o.out_dir + "/3d", options.threads, !o.no_figures, !o.no_cache) : kExitOk;
       }
       result = std::move(*gathered);
     } else {
@@ -119,7 +119,7 @@ int run_reproduce(Options& o) {
                static_cast<unsigned long long>(c.cache_misses), static_cast<unsigned long long>(c.cache_rebuilds),
                static_cast<unsigned long long>(c.rounded_evaluations));
   // The quick run is the whole reproduction: the 3D study's quick run too.
-  if (o.quick && !o.no_3d) return reproduce3d_quick(o.out_dir + "/3d", options.threads, !o.no_figures);
+  if (o.quick && !o.no_3d) return reproduce3d_quick(o.out_dir + "/3d", options.threads, !o.no_figures, !o.no_cache);
   return kExitOk;
 }
 

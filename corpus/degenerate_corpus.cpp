@@ -52,8 +52,8 @@ std::vector<mpq_class*> coordinates(Grasp& g) {
   return out;
 }
 
-Grasp near_grasp(const FamilySpec& f, GraspGenerator& gen) {
-  Grasp g = gen.next(generator_family(kExactDegeneracies[gen.integer(0, 3)]));
+void near_grasp(const FamilySpec& f, GraspGenerator& gen, Grasp& g) {
+  gen.next(generator_family(kExactDegeneracies[gen.integer(0, 3)]), g);
   std::vector<mpq_class*> coords = coordinates(g);
   const bool by_ulp = f.near_exponent == 0 && gen.integer(0, 1) == 0;
   const int k = f.near_exponent > 0 ? f.near_exponent : static_cast<int>(gen.integer(8, 52));
@@ -68,24 +68,30 @@ Grasp near_grasp(const FamilySpec& f, GraspGenerator& gen) {
     mpq_class& v = *nonzero[gen.integer(0, static_cast<std::int64_t>(nonzero.size()) - 1)];
     v *= 1 + sign * power_of_two(-k);
   }
-  return g;
 }
 
-Grasp scaled_grasp(std::uint64_t seed, std::uint64_t index, GraspGenerator& gen) {
+void scaled_grasp(std::uint64_t seed, std::uint64_t index, GraspGenerator& gen, Grasp& g) {
   static const CorpusFamily bases[] = {CorpusFamily::Infinity, CorpusFamily::Collinear, CorpusFamily::Copunctual,
                                        CorpusFamily::Boundary, CorpusFamily::Near,      CorpusFamily::Generic};
   FamilySpec base;
   base.family = bases[gen.integer(0, 5)];
-  Grasp g = corpus_grasp(base, seed ^ 0x5ca1edULL, index);
-  const mpq_class position_scale = power_of_two(static_cast<long>(gen.integer(-700, 700)));
-  const mpq_class normal_scale = power_of_two(static_cast<long>(gen.integer(-700, 700)));
+  corpus_grasp(base, seed ^ 0x5ca1edULL, index, g);
+  const long position_exponent = static_cast<long>(gen.integer(-700, 700));
+  const long normal_exponent = static_cast<long>(gen.integer(-700, 700));
+  // Times 2^e by shifts (GMP keeps the result canonical): the same rational
+  // as a product by power_of_two(e), without its gcd.
+  auto scale = [](mpq_class& v, long e) {
+    if (e >= 0)
+      mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+    else
+      mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+  };
   for (Contact& c : g.contacts) {
-    c.x *= position_scale;
-    c.y *= position_scale;
-    c.nx *= normal_scale;
-    c.ny *= normal_scale;
+    scale(c.x, position_exponent);
+    scale(c.y, position_exponent);
+    scale(c.nx, normal_exponent);
+    scale(c.ny, normal_exponent);
   }
-  return g;
 }
 
 }  // namespace
@@ -150,14 +156,20 @@ mpq_class ulp_of(const mpq_class& v) {
 }
 
 Grasp corpus_grasp(const FamilySpec& family, std::uint64_t seed, std::uint64_t index) {
+  Grasp g;
+  corpus_grasp(family, seed, index, g);
+  return g;
+}
+
+void corpus_grasp(const FamilySpec& family, std::uint64_t seed, std::uint64_t index, Grasp& out) {
   // near:K moves off binary-input degeneracies, so that its only degeneracy
   // of any size is the planted 2^-K (see the header).
   const bool binary_inputs = family.family == CorpusFamily::Near && family.near_exponent > 0;
   GraspGenerator gen(grasp_seed(family, seed, index), binary_inputs);
   switch (family.family) {
-    case CorpusFamily::Near: return near_grasp(family, gen);
-    case CorpusFamily::Scaled: return scaled_grasp(seed, index, gen);
-    default: return gen.next(generator_family(family.family));
+    case CorpusFamily::Near: return near_grasp(family, gen, out);
+    case CorpusFamily::Scaled: return scaled_grasp(seed, index, gen, out);
+    default: return gen.next(generator_family(family.family), out);
   }
 }
 

@@ -69,6 +69,10 @@ std::optional<std::vector<FamilySpec>> parse_family_list(std::string_view text, 
 // Grasp `index` of the family for `seed`. Deterministic on every platform
 // (integer arithmetic from std::mt19937_64 only).
 Grasp corpus_grasp(const FamilySpec& family, std::uint64_t seed, std::uint64_t index);
+// The same grasp written into `out`, whose numbers' storage is reused: a
+// campaign's thread generating grasp after grasp into the same ones hardly
+// allocates.
+void corpus_grasp(const FamilySpec& family, std::uint64_t seed, std::uint64_t index, Grasp& out);
 
 // The exact amounts the near family moves by, exposed for its tests:
 // one unit in the last place of a double of v's magnitude (2^(e-52) for

@@ -111,6 +111,19 @@ std::string reference_phrase(const CampaignConfig& c) {
 
 }  // namespace
 
+FilterStats CampaignBuilds::test_chunk(std::size_t family, std::uint64_t first, std::size_t count,
+                                       GraspOutcome* out) const {
+  FilterStats sum;
+  for (std::size_t i = 0; i < count; ++i) {
+    out[i] = test(family, first + i);
+    sum.evaluations += out[i].filter.evaluations;
+    sum.fallbacks += out[i].filter.fallbacks;
+    for (int k = 0; k < kFilterStages; ++k) sum.decided[k] += out[i].filter.decided[k];
+    out[i].filter = FilterStats{};
+  }
+  return sum;
+}
+
 CampaignFiles CampaignFiles::in(const std::string& dir, const std::string& checkpoint, Dimension dimension) {
   const std::filesystem::path d(dir);
   const std::string extension = campaign_dimension(dimension).grasps_extension();
@@ -197,18 +210,28 @@ CampaignRun run_campaign(const CampaignConfig& config, const CampaignFiles& file
     while (t.cursor < hi) {
       const std::uint64_t first = t.cursor, count = std::min(kBatch, hi - t.cursor);
       std::vector<GraspOutcome> outcomes(count);
-      parallel_sum(count, threads, [&](std::size_t i) -> std::uint64_t {
-        outcomes[i] = builds->test(slot, first + i);
+      // Each item is a chunk of grasps one thread generates and decides.
+      const std::uint64_t chunk = std::max<std::uint64_t>(1, config.chunk);
+      const std::size_t chunks = static_cast<std::size_t>((count + chunk - 1) / chunk);
+      std::vector<FilterStats> chunk_filter(chunks);
+      parallel_sum(chunks, threads, [&](std::size_t item) -> std::uint64_t {
+        const std::uint64_t begin = item * chunk, size = std::min(chunk, count - begin);
+        chunk_filter[item] = builds->test_chunk(slot, first + begin, static_cast<std::size_t>(size),
+                                                outcomes.data() + begin);
         return 0;
       });
       std::string found, shrunk;
       FamilyTally batch;
+      for (const FilterStats& f : chunk_filter) {
+        batch.filter.evaluations += f.evaluations;
+        batch.filter.fallbacks += f.fallbacks;
+      }
       for (std::uint64_t i = 0; i < count; ++i) {
         const GraspOutcome& o = outcomes[i];
         batch.span_decided += o.span_decided;
         batch.rechecks += o.rechecked;
         batch.recheck_wrong += o.reference_wrong;
-        if (!batch.count(o.got, o.exact, o.filter)) continue;  // o.line is set exactly for these
+        if (!batch.count(o.got, o.exact, FilterStats{})) continue;  // o.line is set exactly for these
         batch.input_rounding += o.input_rounding;
         const char* cause = config.precision.kind != PrecisionChoice::Kind::Double ? ""
                             : o.input_rounding                                    ? "cause=input-rounding"

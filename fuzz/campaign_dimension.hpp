@@ -47,6 +47,13 @@ class CampaignBuilds {
   // Grasp `index` of the campaign's family `family` (an index into its
   // family list) for the campaign's seed.
   virtual GraspOutcome test(std::size_t family, std::uint64_t index) const = 0;
+  // Grasps [first, first + count) of family `family`, into out[0, count),
+  // and the build's filter counts over all of them (the outcomes' own
+  // `filter` is then left empty: a batch counts its grasps together). The
+  // counts and verdicts are test()'s, grasp by grasp; a dimension that can
+  // decide a chunk of grasps in one batch overrides this loop over test().
+  virtual FilterStats test_chunk(std::size_t family, std::uint64_t first, std::size_t count,
+                                 GraspOutcome* out) const;
 };
 
 // n grasps of one family, for the report: each build runs on all of them.

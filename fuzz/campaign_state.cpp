@@ -1,13 +1,13 @@
 #include "fuzz/campaign_state.hpp"
 
-#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
 #include "corpus/n/n_grasp.hpp"
 #include "fuzz/campaign_dimension.hpp"
+#include "corpus/rational_text.hpp"
+#include "predicates/number_types.hpp"
 #include "support/integer_text.hpp"
 
 namespace fc {
@@ -20,6 +20,16 @@ bool parse_u64(const std::string& s, std::uint64_t& v) {
   const std::optional<std::uint64_t> x = parse_integer<std::uint64_t>(s);
   if (x) v = *x;
   return x.has_value();
+}
+
+// A number the writer wrote with exact_double (%.17g): read as the exact
+// decimal it states, then rounded to the nearest double, which is the double
+// written (17 significant digits single out one double; rounding is to nearest).
+bool parse_double(const std::string& s, double& v) {
+  const std::optional<mpq_class> q = parse_rational(s);
+  if (!q) return false;
+  v = nearest_double(*q);
+  return true;
 }
 
 std::string family_list(const std::vector<std::string>& families) {
@@ -241,9 +251,7 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
   if (c.fast_reference() && !parse_u64(next("recheck_share"), c.recheck_share)) fail("bad recheck_share");
   {
     const std::string eps = next("zc_epsilon");
-    char* end = nullptr;
-    c.options.zc_epsilon = std::strtod(eps.c_str(), &end);
-    if (eps.empty() || *end != '\0') fail("bad zc_epsilon '" + eps + "'");
+    if (!parse_double(eps, c.options.zc_epsilon)) fail("bad zc_epsilon '" + eps + "'");
   }
   if (spatial) {
     std::uint64_t facets = 0;
@@ -303,9 +311,7 @@ CampaignState parse_state(const std::string& text, const std::string& name) {
   }
   {
     const std::string secs = next("seconds");
-    char* end = nullptr;
-    s.seconds = std::strtod(secs.c_str(), &end);
-    if (secs.empty() || *end != '\0') fail("bad seconds '" + secs + "'");
+    if (!parse_double(secs, s.seconds)) fail("bad seconds '" + secs + "'");
   }
   ++number;
   if (!std::getline(in, line) || line != "end") fail("missing 'end' line (a truncated checkpoint)");

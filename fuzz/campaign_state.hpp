@@ -88,6 +88,11 @@ struct CampaignConfig {
   Shard shard;
   int shrink_budget = 400;  // evaluations per disagreement; 0 = no shrinking
   int threads = 0;          // 0 = all cores; not part of the checkpoint (results do not depend on it)
+  // Grasps a thread generates and decides by the build under test in one
+  // batch call (kernels/batch/force_closure_batch.hpp) before the reference
+  // sees them one by one; 0 decides one grasp at a time. Not part of the
+  // checkpoint either: the verdicts and counts do not depend on it.
+  std::size_t chunk = 64;
 
   bool fast_reference() const { return dimension == Dimension::Planar && reference == kFastReference; }
   PrecisionChoice reference_precision() const {

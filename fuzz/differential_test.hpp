@@ -17,15 +17,18 @@ namespace fc {
 //   std::size_t size_bits(const G&)
 //   bool input_rounding(const G&, bool exact)       for double builds
 //   ShrinkResultOf<G> shrink(const G&, still, budget)
+// The grasp is copied only for a disagreement (a copy of an exact grasp is
+// dozens of allocations, more than a filtered verdict costs).
 template <class G, class Build, class Reference, class Ops>
-GraspOutcome differential_test(G g, Build& build, Reference& reference, bool double_build, int shrink_budget,
-                               const Ops& ops) {
+GraspOutcome differential_test(const G& tested, Build& build, Reference& reference, bool double_build,
+                               int shrink_budget, const Ops& ops) {
   GraspOutcome o;
-  o.got = build.classify(g);
-  o.exact = reference.classify(g);
+  o.got = build.classify(tested);
+  o.exact = reference.classify(tested);
   o.filter = build.stats().filter;
   if (o.exact == Verdict::Undecided || !disagrees(o.got, o.exact == Verdict::ForceClosure)) return o;
   const bool exact = o.exact == Verdict::ForceClosure;
+  G g = tested;
   g.expected = exact;
   if (double_build) o.input_rounding = ops.input_rounding(g, exact);
   o.line = ops.line(g);

@@ -5,12 +5,14 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "corpus/degenerate_corpus.hpp"
 #include "corpus/grasps_io.hpp"
 #include "fuzz/campaign_dimension.hpp"
 #include "fuzz/differential_test.hpp"
 #include "fuzz/shrink.hpp"
+#include "kernels/batch/force_closure_batch.hpp"
 #include "kernels/error_cause.hpp"
 #include "support/parallel.hpp"
 
@@ -82,6 +84,26 @@ class GraspBuild {
   Verdict last_ = Verdict::Undecided;
 };
 
+// The build under test for a grasp of a chunk that one batch call decided:
+// its verdict is the batch's; the shrinker's candidates after it go to the
+// thread's classifier. Its counters are the batch's, for the whole chunk.
+class DecidedBuild {
+ public:
+  DecidedBuild(Classifier& c, Verdict decided) : c_(c), last_(decided) {}
+  Verdict classify(const Grasp& g) {
+    if (!first_) return c_.classify(g);
+    first_ = false;
+    return last_;
+  }
+  ClassifyStats stats() const { return {}; }
+  Verdict last() const { return last_; }
+
+ private:
+  Classifier& c_;
+  Verdict last_;
+  bool first_ = true;
+};
+
 // Classifiers are made once a thread and campaign, not once a grasp: making
 // one looks its kernel up by name and binds the policy, which cost as much as
 // a filtered build's verdict. A classifier's verdicts do not depend on what it
@@ -98,9 +120,10 @@ struct ThreadClassifiers {
 // grasp under test is the first one classified (differential_test asks the
 // build first, then the reference); the shrinker's candidates after it are
 // span's alone.
+template <class Build>
 class FastReference {
  public:
-  FastReference(Classifier& span, Classifier& hull, const GraspBuild& build, bool sampled)
+  FastReference(Classifier& span, Classifier& hull, const Build& build, bool sampled)
       : span_(span), hull_(hull), build_(build), sampled_(sampled) {}
   Verdict classify(const Grasp& g) {
     const Verdict s = span_.classify(g);
@@ -121,7 +144,7 @@ class FastReference {
  private:
   Classifier& span_;
   Classifier& hull_;
-  const GraspBuild& build_;
+  const Build& build_;
   bool sampled_;
   bool first_ = true;
 };
@@ -131,20 +154,49 @@ class PlanarBuilds final : public CampaignBuilds {
   explicit PlanarBuilds(const CampaignConfig& c) : c_(c), families_(specs_of(c.families)), id_(++last_id_) {}
   GraspOutcome test(std::size_t family, std::uint64_t index) const override {
     ThreadClassifiers& k = classifiers();
-    const bool double_build = c_.precision.kind == PrecisionChoice::Kind::Double;
-    Grasp g = corpus_grasp(families_[family], c_.seed, index);
     GraspBuild build(*k.build);
+    return against_reference(k, build, corpus_grasp(families_[family], c_.seed, index), family, index);
+  }
+
+  // The chunk's grasps, then the build's verdicts on all of them in one
+  // batch call, then the reference grasp by grasp. The batch takes no kernel
+  // options, so a campaign with other options than the defaults (zc's
+  // epsilon) decides one grasp at a time, as does chunk 0.
+  FilterStats test_chunk(std::size_t family, std::uint64_t first, std::size_t count,
+                         GraspOutcome* out) const override {
+    if (c_.chunk == 0 || planar_options(c_.options).zc_epsilon != KernelOptions{}.zc_epsilon)
+      return CampaignBuilds::test_chunk(family, first, count, out);
+    ThreadClassifiers& k = classifiers();
+    // Kept by the thread: generating into a grasp reuses its numbers' storage.
+    thread_local std::vector<Grasp> grasps;
+    if (grasps.size() < count) grasps.resize(count);
+    for (std::size_t i = 0; i < count; ++i) corpus_grasp(families_[family], c_.seed, first + i, grasps[i]);
+    std::vector<Verdict> verdicts(count);
+    ClassifyStats stats;
+    force_closure(Span<const Grasp>(grasps.data(), count), Span<Verdict>(verdicts), c_.kernel, c_.precision,
+                  &stats);
+    for (std::size_t i = 0; i < count; ++i) {
+      DecidedBuild build(*k.build, verdicts[i]);
+      out[i] = against_reference(k, build, grasps[i], family, first + i);
+    }
+    return stats.filter;
+  }
+
+ private:
+  template <class Build>
+  GraspOutcome against_reference(ThreadClassifiers& k, Build& build, const Grasp& g, std::size_t family,
+                                 std::uint64_t index) const {
+    const bool double_build = c_.precision.kind == PrecisionChoice::Kind::Double;
     if (!c_.fast_reference())
-      return differential_test(std::move(g), build, *k.reference, double_build, c_.shrink_budget, PlanarOps{});
-    FastReference reference(*k.span, *k.hull, build, c_.in_recheck_sample(family, index));
-    GraspOutcome o = differential_test(std::move(g), build, reference, double_build, c_.shrink_budget, PlanarOps{});
+      return differential_test(g, build, *k.reference, double_build, c_.shrink_budget, PlanarOps{});
+    FastReference<Build> reference(*k.span, *k.hull, build, c_.in_recheck_sample(family, index));
+    GraspOutcome o = differential_test(g, build, reference, double_build, c_.shrink_budget, PlanarOps{});
     o.span_decided = reference.span_decided;
     o.rechecked = reference.rechecked;
     o.reference_wrong = reference.reference_wrong;
     return o;
   }
 
- private:
   ThreadClassifiers& classifiers() const {
     thread_local ThreadClassifiers k;
     if (k.campaign != id_) {

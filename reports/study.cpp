@@ -12,7 +12,7 @@
 #include "corpus/input_rounding.hpp"
 #include "kernels/error_cause.hpp"
 #include "kernels/cone_grasp.hpp"
-#include "kernels/hull_exact.hpp"
+#include "kernels/batch/force_closure_batch.hpp"
 #include "predicates/number_types.hpp"
 #include "support/parallel.hpp"
 #include "support/text_formats.hpp"
@@ -55,13 +55,20 @@ void log(const StudyCallbacks& cb, StudyResult& result, const std::string& line,
   if (cb.log) cb.log(line);
 }
 
+// The exact reference through the batch API (kernels/batch/force_closure_batch.hpp):
+// hull-exact at precision exact on many grasps in one call. The grasps of a
+// thread are kept between calls, so that filling them in reuses their numbers.
+void exact_batch(const std::vector<Grasp>& grasps, std::size_t count, std::vector<Verdict>& verdicts) {
+  verdicts.resize(count);
+  force_closure(Span<const Grasp>(grasps.data(), count), Span<Verdict>(verdicts.data(), count), "hull-exact",
+                PrecisionChoice{PrecisionChoice::Kind::Exact});
+}
+
 // The exact verdict of every triple, one byte each, in parallel over the
-// pairs (i, j) (each item is the loop over k).
+// pairs (i, j) (each item is the batch of the triples (i, j, k)).
 std::vector<std::uint8_t> exact_verdicts(const CaseRun& run) {
   const std::size_t n = static_cast<std::size_t>(run.out.n);
-  std::vector<ConeContact<mpq_class>> exact;
-  exact.reserve(n);
-  for (const Contact& c : run.out.contacts) exact.push_back(to_cone_contact<mpq_class>(c));
+  const std::vector<Contact>& contacts = run.out.contacts;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   for (std::size_t i = 0; i + 2 < n; ++i)
     for (std::size_t j = i + 1; j + 1 < n; ++j) pairs.emplace_back(i, j);
@@ -73,17 +80,24 @@ std::vector<std::uint8_t> exact_verdicts(const CaseRun& run) {
       pairs.size(), run.threads,
       [&](std::size_t item) -> std::uint64_t {
         const auto [i, j] = pairs[item];
-        ConeGrasp<mpq_class> g;
-        g.c[0] = exact[i];
-        g.c[1] = exact[j];
-        std::uint64_t idx = triple_index(n, i, j, j + 1), fc = 0;
+        thread_local std::vector<Grasp> grasps;
+        thread_local std::vector<Verdict> verdicts;
+        const std::size_t count = n - 1 - j;
+        if (grasps.size() < count) grasps.resize(count);
         for (std::size_t k = j + 1; k < n; ++k) {
-          g.c[2] = exact[k];
-          const bool f = hull_exact_force_closure(g);
+          Grasp& g = grasps[k - j - 1];
+          g.contacts[0] = contacts[i];
+          g.contacts[1] = contacts[j];
+          g.contacts[2] = contacts[k];
+        }
+        exact_batch(grasps, count, verdicts);
+        std::uint64_t idx = triple_index(n, i, j, j + 1), fc = 0;
+        for (std::size_t t = 0; t < count; ++t) {
+          const bool f = verdicts[t] == Verdict::ForceClosure;
           v[idx++] = f;
           fc += f;
         }
-        done.fetch_add(n - 1 - j, std::memory_order_relaxed);
+        done.fetch_add(count, std::memory_order_relaxed);
         return fc;
       },
       [&] { run.progress("exact", done.load(std::memory_order_relaxed), total); });
@@ -219,20 +233,30 @@ void run_case(CaseRun& run, const std::vector<StudyKernel>& kernels, StudyResult
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
   if (all.empty()) return;
-  std::vector<ConeContact<mpq_class>> rc;
+  std::vector<Contact> rc;
   rc.reserve(n);
-  for (const Contact& c : cr.contacts) rc.push_back(to_cone_contact<mpq_class>(rounded_contact(c)));
+  for (const Contact& c : cr.contacts) rc.push_back(rounded_contact(c));
   std::vector<std::uint8_t> flips(all.size(), 0);  // rounded verdict != exact verdict
+  // Items of a few hundred triples, one batch call each.
+  constexpr std::size_t kSplitBatch = 256;
+  const std::size_t items = (all.size() + kSplitBatch - 1) / kSplitBatch;
   std::atomic<std::uint64_t> done{0};
   run.progress("split", 0, all.size());
   parallel_sum(
-      all.size(), run.threads,
+      items, run.threads,
       [&](std::size_t item) -> std::uint64_t {
-        const auto ijk = triple_at(n, all[item]);
-        ConeGrasp<mpq_class> g;
-        for (int c = 0; c < 3; ++c) g.c[c] = rc[ijk[c]];
-        flips[item] = hull_exact_force_closure(g) != (exact[all[item]] != 0);
-        done.fetch_add(1, std::memory_order_relaxed);
+        const std::size_t begin = item * kSplitBatch, count = std::min(kSplitBatch, all.size() - begin);
+        thread_local std::vector<Grasp> grasps;
+        thread_local std::vector<Verdict> verdicts;
+        if (grasps.size() < count) grasps.resize(count);
+        for (std::size_t t = 0; t < count; ++t) {
+          const auto ijk = triple_at(n, all[begin + t]);
+          for (int c = 0; c < 3; ++c) grasps[t].contacts[c] = rc[ijk[c]];
+        }
+        exact_batch(grasps, count, verdicts);
+        for (std::size_t t = 0; t < count; ++t)
+          flips[begin + t] = (verdicts[t] == Verdict::ForceClosure) != (exact[all[begin + t]] != 0);
+        done.fetch_add(count, std::memory_order_relaxed);
         return 0;
       },
       [&] { run.progress("split", done.load(std::memory_order_relaxed), all.size()); });

@@ -19,8 +19,10 @@
 //    i (dynamic schedule), storing its verdicts. time_s is the wall time of
 //    that loop with all threads (the best of several passes when one pass is
 //    shorter than min_timing_s, so small runs are not all noise); pct_of_ns = 100 * time / time of NS;
-//  * exact verdicts: hull_exact_force_closure on the exact grasp, in
-//    parallel, cached on disk (reports/verdict_cache.hpp);
+//  * exact verdicts: hull-exact at precision exact on the exact grasp, the
+//    triples (i, j, *) in one call of the batch API (fc::force_closure of
+//    kernels/batch/force_closure_batch.hpp), in parallel, cached on disk
+//    (reports/verdict_cache.hpp); the split's rounded grasps likewise;
 //  * errors: triples where a kernel's verdict differs from the exact one;
 //    each is split by the exact verdict of the ROUNDED grasp (every number of
 //    the exact grasp rounded to the nearest double, then taken exactly): if
