@@ -6,7 +6,11 @@
 // the cone slices), as the paper's Table V times them; the 6D peers are given
 // their wrenches (16-sided pyramids) prepared, as the paper's peers were, so
 // their rows time the tests alone. Slow kernels run on as many of the same
-// grasps as fit in a few seconds (the peers on at most 100,000).
+// grasps as fit in a few seconds (the peers on at most 100,000). The
+// filtered rows come with the share of grasps each filter stage decided, and
+// with the filtered policy timed once more without its static stage (the
+// semi-static reduction first), so that the static stage's gain is a ratio
+// of one run.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -36,12 +40,17 @@ const char* const kDescription =
     "of radius 100, inward normals, mu = 1120/6351: the paper's 10-degree cones) and\n"
     "prints ns per test and the ratio to ns in double, all from this one run. ns\n"
     "includes the plane intersection; the 6D peers get their 16-sided pyramids'\n"
-    "wrenches prepared. Slow kernels run on a prefix of the same grasps.";
+    "wrenches prepared. Slow kernels run on a prefix of the same grasps. The\n"
+    "filtered rows also run without their static stage ('filtered-ss': the\n"
+    "semi-static reduction first), and a table gives the share of grasps each\n"
+    "filter stage decided.";
 
 const char* const kFooter =
     "Files: --csv and --json hold one row a kernel and precision: kernel, precision,\n"
     "grasps, ns_per_test, ratio_to_ns_double, force_closure, fallbacks (the JSON adds\n"
-    "the run's grasps and seed).";
+    "the run's grasps and seed, and \"families\": the stage counts). --stages-csv holds\n"
+    "one row a filtered kernel: kernel, family, grasps, double_ns, filtered_ns,\n"
+    "filtered_over_double, exact_grasps, exact_ns, decided_<stage> for each stage.";
 
 // Every grasp is held in its exact form and two prepared ones.
 constexpr std::size_t kMaxGrasps = 20000000;
@@ -55,8 +64,21 @@ struct Options {
   double slow_seconds = 3;
   std::uint64_t seed = 1;
   int facets = kDefaultPyramidFacets;
-  std::string json_path, csv_path;
+  std::string json_path, csv_path, stages_csv_path;
 };
+
+// The 3D grasp kind without its static stage: the filtered policy as it ran
+// before that stage, timed next to it.
+struct Grasps3WithoutStatic : Grasps3 {
+  template <class Kernel>
+  static constexpr bool static_stage_for = false;
+};
+
+std::vector<std::string> stage_names() {
+  std::vector<std::string> names;
+  for (int s = 0; s < kFilterStages; ++s) names.push_back(filter_stage_name(static_cast<FilterStage>(s)));
+  return names;
+}
 
 int run_bench3d(const Options& o) {
   const std::size_t n = o.n;
@@ -97,19 +119,33 @@ int run_bench3d(const Options& o) {
     }));
     report();
   };
-  auto filtered_row = [&](const char* name, const auto& kernel) {
+  std::vector<StageRow> stage_rows;
+  // `Filter` is a PolicyEvaluation of the filtered policy; with_stages adds
+  // the row's stage counts (the last pass's) to the stage table.
+  auto filtered_row = [&](const char* name, const char* precision, const auto& kernel, auto filter,
+                          bool with_stages) {
+    using Filter = decltype(filter);
     FilterStats stats;
-    BenchRow r = time_row(name, "filtered", n, 3, [&] {
+    BenchRow r = time_row(name, precision, n, 3, [&] {
       stats = FilterStats{};
       std::size_t c = 0;
       for (std::size_t i = 0; i < n; ++i)
-        c += Evaluate3<precision::Filtered>::run_prepared(kernel, as_filter[i], grasps[i], &stats) ==
-             Verdict::ForceClosure;
+        c += Filter::run_prepared(kernel, as_filter[i], grasps[i], &stats) == Verdict::ForceClosure;
       return c;
     });
     r.fallbacks = stats.fallbacks;
     rows.push_back(r);
     report();
+    if (!with_stages) return;
+    StageRow s;
+    s.kernel = name;
+    s.family = "sphere";
+    s.grasps = n;
+    s.filtered_ns = r.ns_per_test;
+    for (const BenchRow& d : rows)
+      if (d.kernel == name && d.precision == "double") s.double_ns = d.ns_per_test;
+    s.decided.assign(stats.decided, stats.decided + kFilterStages);
+    stage_rows.push_back(s);
   };
   auto slow_row = [&](const char* name, const char* precision, auto test) {
     rows.push_back(time_row_within(name, precision, n, o.slow_seconds, [&](std::size_t count) {
@@ -121,8 +157,12 @@ int run_bench3d(const Options& o) {
   };
   double_row("ns", Ns3Kernel{});
   double_row("ns-hom", Ns3HomogeneousKernel{});
-  filtered_row("ns", Ns3Kernel{});
-  filtered_row("ns-hom", Ns3HomogeneousKernel{});
+  using Filtered = Evaluate3<precision::Filtered>;
+  using FilteredWithoutStatic = PolicyEvaluation<Grasps3WithoutStatic, precision::Filtered>;
+  filtered_row("ns", "filtered", Ns3Kernel{}, Filtered{}, true);
+  filtered_row("ns-hom", "filtered", Ns3HomogeneousKernel{}, Filtered{}, true);
+  filtered_row("ns", "filtered-ss", Ns3Kernel{}, FilteredWithoutStatic{}, false);
+  filtered_row("ns-hom", "filtered-ss", Ns3HomogeneousKernel{}, FilteredWithoutStatic{}, false);
   slow_row("ns", "exact", [&](std::size_t i) {
     return evaluate3<precision::Exact>(Ns3Kernel{}, grasps[i]) == Verdict::ForceClosure;
   });
@@ -150,9 +190,13 @@ int run_bench3d(const Options& o) {
               "the peers on %d-sided inscribed pyramids\n\n",
               n, static_cast<unsigned long long>(o.seed), o.facets);
   print_bench_table(rows);
-  std::printf("\nThe paper's Table V: NS 3.4-3.8 us a test with the plane intersection, 2-5x faster than its GJK.\n");
+  std::printf("\nThe paper's Table V: NS 3.4-3.8 us a test with the plane intersection, 2-5x faster than its GJK.\n"
+              "'filtered-ss': the filtered policy without its static stage (the semi-static reduction first).\n");
+  std::printf("\nThe filtered policy on these grasps: ns per test, and the share of grasps each filter stage decided\n\n");
+  print_stage_table(stage_rows, stage_names());
   if (!o.csv_path.empty()) write_bench_csv(o.csv_path, rows);
-  if (!o.json_path.empty()) write_bench_json(o.json_path, rows, n, o.seed);
+  if (!o.stages_csv_path.empty()) write_stage_csv(o.stages_csv_path, stage_rows, stage_names());
+  if (!o.json_path.empty()) write_bench_json(o.json_path, rows, n, o.seed, stage_rows, stage_names());
   return kExitOk;
 }
 
@@ -171,6 +215,8 @@ void add_bench3d_command(CommandLine& cli) {
   add_integer(*app, "--facets", o->facets, 3, 1024, "edges of the peers' inscribed pyramids (default 16)");
   add_path(*app, "--json", o->json_path, "FILE", "also write the rows as JSON to FILE (default: no JSON file)");
   add_path(*app, "--csv", o->csv_path, "FILE", "also write the rows as CSV to FILE (default: no CSV file)");
+  add_path(*app, "--stages-csv", o->stages_csv_path, "FILE",
+           "also write the filter-stage table as CSV to FILE (default: no such file)");
   cli.on_run(app, [o] { return run_bench3d(*o); });
 }
 

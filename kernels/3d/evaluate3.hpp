@@ -7,7 +7,10 @@
 //   Interval  CGAL::Interval_nt, one rounding guard per evaluation;
 //             uncertain -> Undecided.
 //   Exact     rationals (and CORE::Expr where slice roots enter).
-//   Filtered  semi-static reduction, then BoundedDouble (certified, roots
+//   Filtered  for the reduction kernels, first the static reduction
+//             (kernels/3d/static_filter_grasp3.hpp: a cone certainly missing
+//             the contact plane settles the grasp); then the semi-static
+//             reduction, then BoundedDouble (certified, roots
 //             included) where the semi-static stage cannot be used;
 //             uncertain -> the exact build on the exact input; stages and
 //             fallbacks counted.
@@ -24,6 +27,7 @@
 
 #include "corpus/3d/grasp3.hpp"
 #include "kernels/3d/grasp3_view.hpp"
+#include "kernels/3d/static_filter_grasp3.hpp"
 #include "kernels/policy_evaluation.hpp"
 #include "kernels/verdict.hpp"
 #include "predicates/precision.hpp"
@@ -147,6 +151,23 @@ struct Grasps3 : WithoutOptionalStages {
     using filter_number = SemiStaticDouble;
   };
   static constexpr bool bounded_after_uncertain = false;
+
+  // The static stage (kernels/3d/static_filter_grasp3.hpp) for the kernels
+  // that decide by the reduction; it throws nothing, and leaves the planar
+  // test and every sign it cannot certify to the semi-static stage.
+  template <class Kernel>
+  static constexpr bool static_stage_for = is_reduction3_kernel<Kernel>::value;
+  template <class Kernel>
+  static std::optional<bool> static_stage(const Kernel&, const Grasp3View<SemiStaticDouble>& fast) {
+    return static_reduction3_verdict(fast);
+  }
+  // No cheap exact route: what the static bounds leave is mostly a tangent
+  // cone or a near-collinear grasp, which the semi-static stage often still
+  // certifies.
+  template <class Kernel>
+  static std::optional<bool> exact_after_static(const Kernel&, const Grasp3&) {
+    return std::nullopt;
+  }
 
   static bool in_semi_static_range(const Grasp3View<SemiStaticDouble>& g) { return semi_static_range_ok(g); }
   static bool rescale_to_unit_size(Grasp3View<SemiStaticDouble>& g) { return fc::rescale_to_unit_size(g); }

@@ -52,12 +52,14 @@ bool reduced_force_closure(const PlanarKernel& planar, const Grasp3View<NT>& g) 
 
 // The reduction, then the paper's planar NS (divisions, flagged points).
 struct Ns3Kernel {
+  static constexpr bool reduces_to_planar = true;  // the 3D static stage applies
   template <class NT>
   bool operator()(const Grasp3View<NT>& g) const { return reduced_force_closure(NsKernel(), g); }
 };
 
 // The reduction, then the division-free planar NS.
 struct Ns3HomogeneousKernel {
+  static constexpr bool reduces_to_planar = true;
   template <class NT>
   bool operator()(const Grasp3View<NT>& g) const { return reduced_force_closure(NsHomogeneousKernel(), g); }
 };
