@@ -86,16 +86,26 @@ run corpus families3
 check "families3 lists tangent" grep -q "^tangent " "$tmp/out"
 
 # bench3d on a few grasps: the table and two files a strict reader takes.
-run bench3d --n 300 --slow-seconds 0.05 --json "$tmp/b.json" --csv "$tmp/b.csv"
+# 13 rows (the two filtered rows also without their static stage) and the
+# stage table's two rows (ns, ns-hom on the sphere grasps), whose shares sum
+# to the grasps.
+run bench3d --n 300 --slow-seconds 0.05 --json "$tmp/b.json" --csv "$tmp/b.csv" --stages-csv "$tmp/s.csv"
 check "bench3d: exit 0" test "$status" -eq 0
-check "bench3d: every kernel" test "$(grep -cE '^(ns|ns-hom|hull-exact|gjk|zc|zw|qhull|lp) ' "$tmp/out")" -eq 11
+check "bench3d: every kernel" test "$(grep -cE '^(ns|ns-hom|hull-exact|gjk|zc|zw|qhull|lp) ' "$tmp/out")" -eq 15
 check "bench3d files parse" python3 -c '
 import csv, json, sys
-rows = json.load(open(sys.argv[1]))["rows"]
+doc = json.load(open(sys.argv[1]))
+rows = doc["rows"]
 table = list(csv.DictReader(open(sys.argv[2], newline="")))
-assert len(rows) == len(table) == 11, (len(rows), len(table))
+assert len(rows) == len(table) == 13, (len(rows), len(table))
 assert rows[0]["kernel"] == "ns" and rows[0]["precision"] == "double" and rows[0]["ratio_to_ns_double"] == 1
-' "$tmp/b.json" "$tmp/b.csv"
+stages = list(csv.DictReader(open(sys.argv[3], newline="")))
+assert [s["kernel"] for s in stages] == ["ns", "ns-hom"], stages
+for s in stages:
+    assert sum(int(v) for k, v in s.items() if k.startswith("decided_")) == 300, s
+    assert int(s["decided_static"]) > 0, s
+assert [f["kernel"] for f in doc["families"]] == ["ns", "ns-hom"]
+' "$tmp/b.json" "$tmp/b.csv" "$tmp/s.csv"
 run kernels --csv
 check "kernels lists the 3D lp" grep -q "^lp,.*,classify3d,3$" "$tmp/out"
 
