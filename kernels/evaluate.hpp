@@ -99,9 +99,9 @@ struct PlanarGrasps : WithoutOptionalStages {
   // Where the static bound fails the value is mostly an exact zero (a
   // degenerate grasp), which no inexact stage certifies: on small integers
   // the exact answer costs less than trying them (kernels/small_integer_grasp.hpp).
-  template <class Kernel>
-  static std::optional<bool> exact_after_static(const Kernel& kernel, const Grasp& g) {
-    if constexpr (is_exact_on_integers<Kernel>::value) return small_integer_force_closure(kernel, g, 127);
+  template <class Kernel, class ExactGrasp>
+  static std::optional<bool> exact_after_static(const Kernel& kernel, ExactGrasp&& exact) {
+    if constexpr (is_exact_on_integers<Kernel>::value) return small_integer_force_closure(kernel, exact(), 127);
     return std::nullopt;
   }
 

@@ -19,11 +19,14 @@
 //                               the static stage, its kernel run through
 //                               certified_run (Kinds without one inherit
 //                               WithoutOptionalStages: false, no stage);
-//   exact_after_static(kernel, g)
+//   exact_after_static(kernel, exact)
 //                               with a static stage: a cheap exact route
 //                               tried when it fails (or nothing), since what
 //                               the static bound cannot certify is mostly an
 //                               exact zero no inexact stage certifies either;
+//                               `exact()` gives the exact grasp, called only
+//                               by a Kind that has such a route (the 3D
+//                               study's lazy callers build it only then);
 //   certified_stage_for<Kernel>, certified_stage(kernel, semi_static, g)
 //                               after an uncertain semi-static run: the same
 //                               numbers, each uncertain predicate decided
@@ -145,7 +148,7 @@ struct PolicyEvaluation<Kind, precision::Filtered> : Kind::Names {
         count_stage(stats, FilterStage::Static);
         return verdict(*fc);
       }
-      if (const std::optional<bool> fc = Kind::exact_after_static(kernel, exact())) {
+      if (const std::optional<bool> fc = Kind::exact_after_static(kernel, exact)) {
         count_stage(stats, FilterStage::ExactFixed);
         if (stats) ++stats->fallbacks;
         return verdict(*fc);

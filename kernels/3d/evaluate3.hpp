@@ -164,8 +164,8 @@ struct Grasps3 : WithoutOptionalStages {
   // No cheap exact route: what the static bounds leave is mostly a tangent
   // cone or a near-collinear grasp, which the semi-static stage often still
   // certifies.
-  template <class Kernel>
-  static std::optional<bool> exact_after_static(const Kernel&, const Grasp3&) {
+  template <class Kernel, class ExactGrasp>
+  static std::optional<bool> exact_after_static(const Kernel&, ExactGrasp&&) {
     return std::nullopt;
   }
 
