@@ -15,6 +15,7 @@
 #include "kernels/fixed_width_grasp.hpp"
 #include "kernels/integer_cone_grasp.hpp"
 #include "kernels/policy_evaluation.hpp"
+#include "kernels/sized_integer_grasp.hpp"
 #include "kernels/small_integer_grasp.hpp"
 #include "kernels/static_filter_grasp.hpp"
 #include "kernels/unit_size.hpp"
@@ -24,14 +25,20 @@
 namespace fc {
 
 // Integers that fit a fixed width are decided on the stack, built from the
-// input's limbs where its odd parts are short (kernels/small_integer_grasp.hpp),
-// else through GMP (kernels/fixed_width_grasp.hpp); GMP decides the rest.
+// input's limbs: in one 128-bit word where its odd parts are short
+// (kernels/small_integer_grasp.hpp), else at the width its sizes call for
+// (kernels/sized_integer_grasp.hpp); the GMP-built fixed-width stage
+// (kernels/fixed_width_grasp.hpp) takes what those bounds refuse, GMP the rest.
 template <class Kernel>
 bool exact_force_closure(const Kernel& kernel, const Grasp& g, FilterStats* stats = nullptr) {
   if constexpr (is_exact_on_integers<Kernel>::value) {
     if (const std::optional<bool> small = small_integer_force_closure(kernel, g)) {
       count_stage(stats, FilterStage::ExactFixed);
       return *small;
+    }
+    if (const std::optional<bool> sized = sized_integer_force_closure(kernel, g)) {
+      count_stage(stats, FilterStage::ExactFixed);
+      return *sized;
     }
     if (const std::optional<bool> fixed = fixed_width_force_closure(kernel, g)) {
       count_stage(stats, FilterStage::ExactFixed);

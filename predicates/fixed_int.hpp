@@ -71,33 +71,29 @@ class FixedInt {
   friend FixedInt operator*(const FixedInt& a, const FixedInt& b) {
     FixedInt r;
     if (a.n_ == 0 || b.n_ == 0) return r;
+    // The shorter operand drives the rows, the longer one the unrolled
+    // inner loop (one fixed-length row per length: NS-hom's products are of
+    // a few limbs, where a loop of unknown length costs more than its
+    // multiplies).
+    const FixedInt& x = a.n_ >= b.n_ ? a : b;
+    const FixedInt& y = a.n_ >= b.n_ ? b : a;
     const int n = a.n_ + b.n_;
-    // The product has n or n - 1 limbs; its top limb may only be written
-    // when it fits (one spare limb of room below).
+    // The product has n or n - 1 limbs.
     if (n - 1 > K) throw Uncertain();
-    // Only the limbs the product can reach are cleared: K + 1 of them cost
-    // more than the product itself on short operands.
-    Limb out[K + 1];
-    for (int i = 0, top = std::min(n, K + 1); i < top; ++i) out[i] = 0;
-    for (int i = 0; i < a.n_; ++i) {
-      unsigned __int128 carry = 0;
-      const unsigned __int128 ai = a.limb_[i];
-      for (int j = 0; j < b.n_; ++j) {
-        carry += ai * b.limb_[j] + out[i + j];
-        out[i + j] = static_cast<Limb>(carry);
-        carry >>= 64;
-      }
-      if (i + b.n_ <= K) {
-        out[i + b.n_] = static_cast<Limb>(carry);
-      } else if (carry != 0) {
-        throw Uncertain();
-      }
+    if (n <= K) {
+      // Room for every limb: the rows accumulate straight into the result.
+      row<true>(x.n_, r.limb_, x.limb_, y.limb_[0]);
+      for (int i = 1; i < y.n_; ++i) row<false>(x.n_, r.limb_ + i, x.limb_, y.limb_[i]);
+      r.n_ = r.limb_[n - 1] != 0 ? n : n - 1;
+    } else {
+      // n = K + 1: the top limb must come out zero.
+      Limb out[K + 1];
+      row<true>(x.n_, out, x.limb_, y.limb_[0]);
+      for (int i = 1; i < y.n_; ++i) row<false>(x.n_, out + i, x.limb_, y.limb_[i]);
+      if (out[K] != 0) throw Uncertain();
+      for (int i = 0; i < K; ++i) r.limb_[i] = out[i];
+      r.n_ = K;
     }
-    int used = std::min(n, K + 1);
-    while (used > 0 && out[used - 1] == 0) --used;
-    if (used > K) throw Uncertain();
-    for (int i = 0; i < used; ++i) r.limb_[i] = out[i];
-    r.n_ = used;
     r.neg_ = a.neg_ != b.neg_;
     return r;
   }
@@ -107,50 +103,88 @@ class FixedInt {
 
  private:
   // a + (+-|b|), with b taken as negative iff b_negative.
+  // One named result returned on every path (so the compiler builds it in
+  // the caller's slot: a copy of the whole object after byte-sized stores to
+  // it stalled the loads, a fifth of NS-hom's time on circle grasps).
   static FixedInt add(const FixedInt& a, const FixedInt& b, bool b_negative) {
-    if (b.n_ == 0) return a;
-    if (a.n_ == 0) {
-      FixedInt r = b;
-      r.neg_ = b_negative;
-      return r;
-    }
     FixedInt r;
-    if (a.neg_ == b_negative) {  // magnitudes add
+    if (b.n_ == 0) {
+      r.copy_limbs(a);
+      r.neg_ = a.neg_;
+    } else if (a.n_ == 0) {
+      r.copy_limbs(b);
+      r.neg_ = b_negative;
+    } else if (a.neg_ == b_negative) {  // magnitudes add
       const FixedInt& big = a.n_ >= b.n_ ? a : b;
       const FixedInt& small = a.n_ >= b.n_ ? b : a;
-      Limb carry = 0;
-      for (int i = 0; i < big.n_; ++i) {
-        const Limb x = big.limb_[i], y = i < small.n_ ? small.limb_[i] : 0;
-        const Limb s = x + y;
-        const Limb c1 = s < x;
-        r.limb_[i] = s + carry;
-        carry = c1 | (r.limb_[i] < s);
+      // The common limbs with carries, then the longer one's with the carry
+      // alone (no per-limb test of which operand is longer).
+      unsigned char carry = 0;
+      int i = 0;
+      for (; i < small.n_; ++i) {
+        Limb s;
+        carry = __builtin_add_overflow(big.limb_[i], small.limb_[i], &s) |
+                __builtin_add_overflow(s, static_cast<Limb>(carry), &s);
+        r.limb_[i] = s;
       }
-      r.n_ = big.n_;
+      for (; i < big.n_; ++i) {
+        const Limb s = big.limb_[i] + carry;
+        carry = carry & (s == 0);
+        r.limb_[i] = s;
+      }
+      int n = big.n_;
       if (carry) {
-        if (r.n_ == K) throw Uncertain();
-        r.limb_[r.n_++] = 1;
+        if (n == K) throw Uncertain();
+        r.limb_[n++] = 1;
       }
+      r.n_ = n;
       r.neg_ = a.neg_;
-      return r;
+    } else if (const int c = compare_magnitude(a, b); c != 0) {
+      // Magnitudes subtract: the larger minus the smaller, with its sign.
+      const FixedInt& big = c > 0 ? a : b;
+      const FixedInt& small = c > 0 ? b : a;
+      unsigned char borrow = 0;
+      int i = 0;
+      for (; i < small.n_; ++i) {
+        Limb d;
+        borrow = __builtin_sub_overflow(big.limb_[i], small.limb_[i], &d) |
+                 __builtin_sub_overflow(d, static_cast<Limb>(borrow), &d);
+        r.limb_[i] = d;
+      }
+      for (; i < big.n_; ++i) {
+        const Limb x = big.limb_[i];
+        r.limb_[i] = x - borrow;
+        borrow = borrow & (x == 0);
+      }
+      int n = big.n_;
+      while (n > 0 && r.limb_[n - 1] == 0) --n;
+      r.n_ = n;
+      r.neg_ = c > 0 ? a.neg_ : b_negative;
     }
-    // Magnitudes subtract: the larger minus the smaller, with its sign.
-    const int c = compare_magnitude(a, b);
-    if (c == 0) return r;
-    const FixedInt& big = c > 0 ? a : b;
-    const FixedInt& small = c > 0 ? b : a;
-    Limb borrow = 0;
-    for (int i = 0; i < big.n_; ++i) {
-      const Limb x = big.limb_[i], y = i < small.n_ ? small.limb_[i] : 0;
-      const Limb d = x - y;
-      const Limb b1 = x < y;
-      r.limb_[i] = d - borrow;
-      borrow = b1 | (d < borrow);
-    }
-    r.n_ = big.n_;
-    r.trim();
-    r.neg_ = c > 0 ? a.neg_ : b_negative;
     return r;
+  }
+  void copy_limbs(const FixedInt& x) {
+    for (int i = 0; i < x.n_; ++i) limb_[i] = x.limb_[i];
+    n_ = x.n_;
+  }
+  // out[0..len] = (first ? 0 : out[0..len)) + x[0..len) * m: one row of the
+  // schoolbook product, out[len] written (not added to).
+  template <bool first, int len>
+  static void row_of(Limb* out, const Limb* x, Limb m) {
+    unsigned __int128 carry = 0;
+    for (int j = 0; j < len; ++j) {
+      carry += static_cast<unsigned __int128>(m) * x[j] + (first ? Limb(0) : out[j]);
+      out[j] = static_cast<Limb>(carry);
+      carry >>= 64;
+    }
+    out[len] = static_cast<Limb>(carry);
+  }
+  template <bool first, int len = 1>
+  static void row(int n, Limb* out, const Limb* x, Limb m) {
+    if constexpr (len < K) {
+      if (n != len) return row<first, len + 1>(n, out, x, m);
+    }
+    row_of<first, len>(out, x, m);
   }
   void trim() {
     while (n_ > 0 && limb_[n_ - 1] == 0) --n_;

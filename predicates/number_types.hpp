@@ -56,13 +56,31 @@ inline Interval from_rational<Interval>(const Rational& q) {
   return Interval(p.first, p.second);
 }
 
+// Is q exactly a double? q = A 2^E with A odd is one iff |A| < 2^53 and
+// A 2^E lies in double's range: E >= -1074 (the least subnormal's bit) and
+// E + bits(A) <= 1024 (below 2^1024). Decided from the sizes and trailing
+// zeros of q's numerator and denominator, which GMP reads in place: no
+// Rational is built (the old test, Rational(d) == q, allocated one per
+// input). A canonical q has a positive denominator coprime to its
+// numerator, so q is a dyadic number iff its denominator is a power of two.
+inline bool is_exactly_double(const Rational& q) {
+  const mpz_srcptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+  if (mpz_sgn(num) == 0) return true;
+  const auto den_bits = static_cast<long>(mpz_sizeinbase(den, 2));
+  if (static_cast<long>(mpz_scan1(den, 0)) != den_bits - 1) return false;  // not a power of two
+  const auto num_zeros = static_cast<long>(mpz_scan1(num, 0));
+  const long odd_bits = static_cast<long>(mpz_sizeinbase(num, 2)) - num_zeros;
+  const long exponent = num_zeros - (den_bits - 1);
+  return odd_bits <= 53 && exponent >= -1074 && exponent + odd_bits <= 1024;
+}
+
 template <>
 inline BoundedDouble from_rational<BoundedDouble>(const Rational& q) {
   const double d = nearest_double(q);
   // Beyond double's range: no enclosure, so every sign is uncertain (and
   // Rational(inf) would raise SIGFPE inside GMP).
   if (!std::isfinite(d)) return BoundedDouble(d, std::numeric_limits<double>::infinity());
-  if (Rational(d) == q) return BoundedDouble(d);
+  if (is_exactly_double(q)) return BoundedDouble(d);  // then d == q: q is its own nearest
   return BoundedDouble(d, BoundedDouble::u * std::fabs(d) + BoundedDouble::eta);
 }
 
