@@ -82,14 +82,12 @@ class FixedInt {
     if (n - 1 > K) throw Uncertain();
     if (n <= K) {
       // Room for every limb: the rows accumulate straight into the result.
-      row<true>(x.n_, r.limb_, x.limb_, y.limb_[0]);
-      for (int i = 1; i < y.n_; ++i) row<false>(x.n_, r.limb_ + i, x.limb_, y.limb_[i]);
+      mul_rows(x.n_, r.limb_, x.limb_, y.limb_, y.n_);
       r.n_ = r.limb_[n - 1] != 0 ? n : n - 1;
     } else {
       // n = K + 1: the top limb must come out zero.
       Limb out[K + 1];
-      row<true>(x.n_, out, x.limb_, y.limb_[0]);
-      for (int i = 1; i < y.n_; ++i) row<false>(x.n_, out + i, x.limb_, y.limb_[i]);
+      mul_rows(x.n_, out, x.limb_, y.limb_, y.n_);
       if (out[K] != 0) throw Uncertain();
       for (int i = 0; i < K; ++i) r.limb_[i] = out[i];
       r.n_ = K;
@@ -170,7 +168,7 @@ class FixedInt {
   // out[0..len] = (first ? 0 : out[0..len)) + x[0..len) * m: one row of the
   // schoolbook product, out[len] written (not added to).
   template <bool first, int len>
-  static void row_of(Limb* out, const Limb* x, Limb m) {
+  __attribute__((always_inline)) static void row_of(Limb* out, const Limb* x, Limb m) {
     unsigned __int128 carry = 0;
     for (int j = 0; j < len; ++j) {
       carry += static_cast<unsigned __int128>(m) * x[j] + (first ? Limb(0) : out[j]);
@@ -179,12 +177,19 @@ class FixedInt {
     }
     out[len] = static_cast<Limb>(carry);
   }
-  template <bool first, int len = 1>
-  static void row(int n, Limb* out, const Limb* x, Limb m) {
+  // The whole product x[0..xn) * y[0..yn) into out[0..xn+yn), the row
+  // length dispatched once (not once a row) to its unrolled loop.
+  template <int len>
+  static void rows_of(Limb* out, const Limb* x, const Limb* y, int yn) {
+    row_of<true, len>(out, x, y[0]);
+    for (int i = 1; i < yn; ++i) row_of<false, len>(out + i, x, y[i]);
+  }
+  template <int len = 1>
+  static void mul_rows(int xn, Limb* out, const Limb* x, const Limb* y, int yn) {
     if constexpr (len < K) {
-      if (n != len) return row<first, len + 1>(n, out, x, m);
+      if (xn != len) return mul_rows<len + 1>(xn, out, x, y, yn);
     }
-    row_of<first, len>(out, x, m);
+    rows_of<len>(out, x, y, yn);
   }
   void trim() {
     while (n_ > 0 && limb_[n_ - 1] == 0) --n_;
