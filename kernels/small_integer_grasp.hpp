@@ -32,7 +32,6 @@
 #include "corpus/grasp.hpp"
 #include "kernels/cone_grasp.hpp"
 #include "kernels/fixed_width_grasp.hpp"
-#include "kernels/grasp_prefetch.hpp"
 #include "predicates/small_int.hpp"
 
 namespace fc {
@@ -179,7 +178,6 @@ inline bool small_edges(const Contact& in, ConeContact<SmallInt>& o) {
 // The integer-scaled grasp in 128-bit words; false, `out` unspecified, when
 // a number is refused (see above).
 inline bool to_small_integer_grasp(const Grasp& g, ConeGrasp<SmallInt>& out) {
-  prefetch_limbs(g);
   detail::OddRational pos[6];
   std::int64_t l = 1;
   for (int i = 0; i < 3; ++i) {
