@@ -7,8 +7,9 @@
 // copy into a narrower type, no GMP call but reading the limbs. This is the
 // route of grasps whose denominators are small but not powers of two and
 // whose odd parts pass the 62 bits of kernels/small_integer_grasp.hpp: the
-// benchmark's circle grasps (denominators of 65 bits, 2^64 + k^2), rational
-// objects with a few distinct denominators.
+// benchmark's circle grasps (three distinct denominators of about 60 bits,
+// numerators whose odd parts pass 62 bits), rational objects with a few
+// distinct denominators.
 //
 // Why the width is known first. Let a position's numerator have a bits and
 // the distinct position denominators d_1..d_m bits: its integer is
