@@ -10,37 +10,18 @@
 #include "kernels/evaluate.hpp"
 #include "kernels/fixed_width_grasp.hpp"
 #include "kernels/ns/ns.hpp"
+#include "fixed_int_support.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using fc::Grasp;
 using fc::NsHomogeneousKernel;
+using fc::test::from_mpz;
+using fc::test::random_integer;
+using fc::test::to_mpz;
 
 bool gmp_ns_hom(const Grasp& g) { return NsHomogeneousKernel{}(fc::to_integer_cone_grasp(g)); }
-
-// A random integer of exactly `bits` bits (top bit set), random sign.
-mpz_class random_integer(std::mt19937_64& rng, int bits) {
-  mpz_class z = 1;
-  for (int i = 1; i < bits; ++i) z = 2 * z + static_cast<int>(rng() & 1);
-  return (rng() & 1) ? mpz_class(-z) : z;
-}
-
-template <int K>
-mpz_class to_mpz(const fc::FixedInt<K>& x) {
-  mpz_class z = 0;
-  for (int i = x.limbs() - 1; i >= 0; --i) {
-    z <<= 64;
-    z += mpz_class(std::to_string(x.limb(i)));
-  }
-  return x.sign() < 0 ? mpz_class(-z) : z;
-}
-
-template <int K>
-fc::FixedInt<K> from_mpz(const mpz_class& z) {
-  return fc::FixedInt<K>::from_limbs(mpz_limbs_read(z.get_mpz_t()), static_cast<int>(mpz_size(z.get_mpz_t())),
-                                     sgn(z) < 0);
-}
 
 // A cone-form grasp of integers: positions of p bits, edges of e bits (so the
 // integer scaling is the identity and the bit lengths are exactly p and e).

@@ -19,47 +19,27 @@
 #include "kernels/hull_exact.hpp"
 #include "kernels/ns/ns.hpp"
 #include "kernels/sized_integer_grasp.hpp"
+#include "fixed_int_support.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 using fc::Grasp;
 using fc::NsHomogeneousKernel;
+using fc::test::from_mpz;
+using fc::test::random_integer;
+using fc::test::to_mpz;
 
 bool gmp_ns_hom(const Grasp& g) { return NsHomogeneousKernel{}(fc::to_integer_cone_grasp(g)); }
 bool rational_ns_hom(const Grasp& g) { return NsHomogeneousKernel{}(fc::to_cone_grasp<fc::Rational>(g)); }
 
 std::optional<bool> sized_stage(const Grasp& g) { return fc::sized_integer_force_closure(NsHomogeneousKernel{}, g); }
 
-// A random integer of exactly `bits` bits (top bit set; 0 for 0 bits), random sign.
-mpz_class random_integer(std::mt19937_64& rng, int bits) {
-  if (bits == 0) return 0;
-  mpz_class z = 1;
-  for (int i = 1; i < bits; ++i) z = 2 * z + static_cast<int>(rng() & 1);
-  return (rng() & 1) ? mpz_class(-z) : z;
-}
-
 // An odd positive integer of exactly `bits` bits (>= 1).
 mpz_class random_odd(std::mt19937_64& rng, int bits) {
   mpz_class z = abs(random_integer(rng, bits));
   if (bits > 1) z |= 1;
   return z;
-}
-
-template <int K>
-mpz_class to_mpz(const fc::FixedInt<K>& x) {
-  mpz_class z = 0;
-  for (int i = x.limbs() - 1; i >= 0; --i) {
-    z <<= 64;
-    z += mpz_class(std::to_string(x.limb(i)));
-  }
-  return x.sign() < 0 ? mpz_class(-z) : z;
-}
-
-template <int K>
-fc::FixedInt<K> from_mpz(const mpz_class& z) {
-  return fc::FixedInt<K>::from_limbs(mpz_limbs_read(z.get_mpz_t()), static_cast<int>(mpz_size(z.get_mpz_t())),
-                                     sgn(z) < 0);
 }
 
 // A grasp of rationals: positions num/den with numerators of `pn` bits and
