@@ -61,7 +61,7 @@ CLI::Option* add_seed(CLI::App& app, std::uint64_t& into, const std::string& wha
 
 CLI::Option* add_threads(CLI::App& app, int& into) {
   return add_integer(app, "--threads", into, 0, 1024,
-                     "worker threads, 0 = every core (under MPI, the rank's share of them) (default " + std::to_string(into) + ")", "T");
+                     "worker threads, 0 = every core (default " + std::to_string(into) + "; under MPI, the rank's share of them)", "T");
 }
 
 CLI::Option* add_path(CLI::App& app, const std::string& names, std::string& into, const std::string& type,

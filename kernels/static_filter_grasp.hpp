@@ -65,6 +65,11 @@ inline double unit_scale(std::uint64_t m, bool& ok) {
   return s;
 }
 
+// The same for m given as a double (a group's largest |value|, as the
+// vectorised batch lanes compute it). Without this overload a double would
+// convert silently to the integer above by its value, not its bits.
+inline double unit_scale(double m, bool& ok) { return unit_scale(magnitude_bits(m), ok); }
+
 }  // namespace detail
 
 // The static filter's grasp from a double (or semi-static) one, in either

@@ -23,7 +23,9 @@
 // StaticFilter3::kMaxFriction the stage declines.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <type_traits>
 
@@ -53,7 +55,7 @@ template <class NT>
 StaticVector3 unit_vector3(const Vector3<NT>& x, bool& ok, double& finite) {
   const double a = plain_value(x[0]), b = plain_value(x[1]), c = plain_value(x[2]);
   finite += a * 0.0 + b * 0.0 + c * 0.0;
-  const double s = unit_scale(std::fmax(std::fabs(a), std::fmax(std::fabs(b), std::fabs(c))), ok);
+  const double s = unit_scale(std::max({magnitude_bits(a), magnitude_bits(b), magnitude_bits(c)}), ok);
   return {a * s, b * s, c * s};
 }
 
@@ -102,11 +104,12 @@ std::optional<Reduction3Case> static_contact_case(const Contact3View<NT>& c, con
 template <class NT>
 std::optional<Reduction3Case> static_reduction3(const Grasp3View<NT>& g) {
   using detail::plain_value;
-  double largest = 0, finite = 0;
+  std::uint64_t largest = 0;  // magnitude bits (detail::magnitude_bits)
+  double finite = 0;
   for (const Contact3View<NT>& c : g.c)
     for (int k = 0; k < 3; ++k) {
       const double x = plain_value(c.p[k]);
-      largest = std::fmax(largest, std::fabs(x));
+      largest = std::max(largest, detail::magnitude_bits(x));
       finite += x * 0.0;
     }
   bool ok = true;
